@@ -25,6 +25,7 @@ endif()
 add_subdirectory(proofs)
 if(NLHINF_BUILD_APPS)
   add_subdirectory(cli)
+  add_subdirectory(sweep)
 endif()
 add_subdirectory(package)
 

@@ -6,12 +6,14 @@
 # their headers out of every other translation unit.
 find_package(tomlplusplus 3.3 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
+find_package(Threads REQUIRED)  # sweep runs its points on a thread pool
 
 add_library(nlhinf_cli STATIC
   cli/commands/commands.cpp
   cli/commands/design.cpp
   cli/commands/linearize.cpp
   cli/commands/run.cpp
+  cli/commands/sweep.cpp
   cli/csv.cpp
   cli/errors.cpp
   cli/number_format.cpp
@@ -25,7 +27,7 @@ if(NOT TARGET nlhinf::sim OR NOT TARGET nlhinf::design)
 endif()
 target_link_libraries(nlhinf_cli
   PUBLIC nlhinf::nlhinf nlhinf::sim nlhinf::design
-  PRIVATE tomlplusplus::tomlplusplus nlhinf_warnings)
+  PRIVATE tomlplusplus::tomlplusplus Threads::Threads nlhinf_warnings)
 target_compile_features(nlhinf_cli PUBLIC cxx_std_17)
 
 # The target cannot be called `nlhinf`: that name is the core INTERFACE library (nlhinf::nlhinf).

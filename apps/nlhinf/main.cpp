@@ -12,6 +12,7 @@
 #include <nlhinf/version.hpp>
 
 #include "cli/commands/commands.hpp"
+#include "cli/commands/sweep.hpp"
 #include "cli/errors.hpp"
 
 namespace {
@@ -90,6 +91,19 @@ int run(int argc, char** argv) {
       "run", "Simulate the closed loop: the time-series CSV (t, states, controls, disturbances, gusts, h1, E); "
              "a summary of metrics and integrator statistics on stderr");
   add_common_options(*run_command, options, true);
+  CLI::App* sweep = app.add_subcommand(
+      "sweep", "Run every combination of [sweep] values x seeds x designs: one CSV row of metrics per point "
+               "(rms h1, L2 gain, closed and open loop), in a stable order; a progress bar on stderr when it is a terminal");
+  add_common_options(*sweep, options, true);
+  unsigned jobs = 0;
+  std::string shard;
+  sweep->add_option("-j,--jobs", jobs, "Worker threads (default 0 = every core); the output does not depend on it")
+      ->type_name("N");
+  sweep
+      ->add_option("--shard", shard,
+                   "Run only the K-th of N contiguous parts of the points; concatenating the outputs of shards 1..N "
+                   "in order (cat) gives the whole sweep byte for byte (only shard 1 writes the header)")
+      ->type_name("K/N");
   CLI::App* linearize =
       app.add_subcommand("linearize", "A, B1, B2 of Eq. (15) at the trim, physical units: matrix,row,col,value");
   add_common_options(*linearize, options, true);
@@ -108,6 +122,8 @@ int run(int argc, char** argv) {
     nlhinf::cli::run_design(options, std::cerr);
   } else if (run_command->parsed()) {
     nlhinf::cli::run_run(options, std::cerr);
+  } else if (sweep->parsed()) {
+    nlhinf::cli::run_sweep(options, jobs, shard, std::cerr);
   } else if (linearize->parsed()) {
     nlhinf::cli::run_linearize(options);
   }

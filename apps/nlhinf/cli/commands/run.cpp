@@ -238,6 +238,7 @@ struct Context {
   Quaternion<double> q0 = identity_quaternion<double>();
   std::string gains_text;  ///< "# gains: ..." metadata
   bool twin = false;       ///< simulate the open-loop twin
+  bool csv = true;         ///< format the time-series CSV (sweeps only need the metrics)
   RunResult& result;
 };
 
@@ -278,7 +279,7 @@ void run_loop(Context& c, const Loop& loop, MakeNoise make_noise) {
   result.duration = options.duration;
 
   const std::vector<double> times = sim::output_times(options.duration, options.output_step);
-  RunCsv csv(times.size() + 1);
+  RunCsv csv(c.csv ? times.size() + 1 : 0);
   csv.comment("nlhinf " NLHINF_VERSION_STRING);
   csv.comment("scenario: " + s.path);
   for (const std::string& o : c.overrides) csv.comment("set: " + o);
@@ -289,7 +290,7 @@ void run_loop(Context& c, const Loop& loop, MakeNoise make_noise) {
               " s, units: " + std::string(name_of(s.units)));
   csv.header();
 
-  Outcome closed = integrate(loop, x0, options, make_noise(), &csv);
+  Outcome closed = integrate(loop, x0, options, make_noise(), c.csv ? &csv : nullptr);
   if (!closed.report.ok()) integrator_failed(s, closed.report, options.duration, "");
   result.metrics = closed.metrics;
   result.statistics = closed.statistics;
@@ -421,9 +422,16 @@ const std::vector<std::string>& run_columns() {
 }
 
 RunResult compute_run(const Scenario& s, const std::vector<std::string>& overrides, bool open_loop_twin) {
+  RunRequest request;
+  request.open_loop_twin = open_loop_twin;
+  return compute_run(s, overrides, request);
+}
+
+RunResult compute_run(const Scenario& s, const std::vector<std::string>& overrides, const RunRequest& request) {
   const auto start = Clock::now();
   RunResult result;
-  Context c{s, overrides, resolve(s), identity_quaternion<double>(), "", false, result};
+  Context c{s, overrides, resolve(s), identity_quaternion<double>(), "", false, request.csv, result};
+  const bool open_loop_twin = request.open_loop_twin;
   const Mode mode = s.controller.mode;
   const bool attitude_law = mode == Mode::velocity_attitude || mode == Mode::hover || mode == Mode::hover_velocity_only;
   if (attitude_law) {
@@ -446,7 +454,9 @@ RunResult compute_run(const Scenario& s, const std::vector<std::string>& overrid
     c.gains_text = " (u = 0)";
     run_law(c, sim::OpenLoopLaw<double>(body, w), sim::OpenLoopLaw<double>(body_bar, w));
   } else {
-    const DesignRow row = compute_design(s);  // exactly the gains `nlhinf design` prints
+    // Exactly the gains `nlhinf design` prints (a sweep computes each design once and passes it).
+    const DesignRow row = request.design != nullptr ? *request.design : compute_design(s);
+    result.design = row;
     if (!row.feasible)
       result.warnings.push_back("the gains do not satisfy the certificate (lambda_max_bar = " +
                                 format_number(row.lambda_max_bar) +

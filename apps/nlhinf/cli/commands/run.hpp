@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/commands/design.hpp"
 #include "cli/scenario.hpp"
 
 namespace nlhinf::cli {
@@ -66,6 +67,14 @@ struct RunResult {
   double csv_seconds = 0;                ///< wall time of formatting the CSV rows (part of the closed loop's)
   double total_seconds = 0;              ///< wall time of compute_run
   std::vector<std::string> warnings;     ///< e.g. keys the mode ignores
+  std::optional<DesignRow> design;       ///< the gains simulated (empty for mode open_loop)
+};
+
+/// What compute_run should do besides the closed loop.
+struct RunRequest {
+  bool open_loop_twin = true;        ///< also simulate u = 0 under the same gusts (gust scenarios)
+  bool csv = true;                   ///< format the time-series CSV (false: metrics only)
+  const DesignRow* design = nullptr; ///< the scenario's design, already computed (else compute_design)
 };
 
 /// The CONTRACT.md column names of the `run` CSV, in order.
@@ -78,6 +87,9 @@ struct RunResult {
 /// `open_loop_twin = false` skips the twin (no l2_gain_open; for benchmarks).
 [[nodiscard]] RunResult compute_run(const Scenario& scenario, const std::vector<std::string>& overrides = {},
                                     bool open_loop_twin = true);
+/// The same with every option of RunRequest.
+[[nodiscard]] RunResult compute_run(const Scenario& scenario, const std::vector<std::string>& overrides,
+                                    const RunRequest& request);
 
 /// The summary `run` prints on stderr: metrics, integrator statistics, wall time.
 [[nodiscard]] std::string run_summary(const RunResult& result);

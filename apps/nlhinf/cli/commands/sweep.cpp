@@ -1,0 +1,404 @@
+// `nlhinf sweep`: validate every point, compute each distinct design once, then simulate the
+// points on a pool of threads; rows are stored by point index, so the output does not depend on
+// the number of threads or on which thread ran which point.
+#include "cli/commands/sweep.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <exception>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <ostream>
+#include <thread>
+#include <utility>
+#include <variant>
+
+#include <unistd.h>
+
+#include "cli/commands/design.hpp"
+#include "cli/commands/run.hpp"
+#include "cli/number_format.hpp"
+#include "cli/output.hpp"
+
+namespace nlhinf::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// The TOML text of a swept value, so the point is validated exactly like a --set override.
+std::string toml_value(const SweepValue& v) {
+  if (const double* x = std::get_if<double>(&v)) {
+    std::string text = format_number(*x);
+    // Keep a float a float ("100" would read back as a TOML integer).
+    if (text.find_first_of(".eEn") == std::string::npos) text += ".0";
+    return text;
+  }
+  if (const std::int64_t* i = std::get_if<std::int64_t>(&v)) return format_number(*i);
+  std::string text = "\"";
+  for (const char c : std::get<std::string>(v)) {
+    if (c == '"' || c == '\\') {
+      text += '\\';
+      text += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\u%04x", static_cast<unsigned>(c));
+      text += escaped;
+    } else {
+      text += c;
+    }
+  }
+  return text + "\"";
+}
+
+/// The swept value as its CSV field.
+std::string csv_value(const SweepValue& v) {
+  if (const double* x = std::get_if<double>(&v)) return format_number(*x);
+  if (const std::int64_t* i = std::get_if<std::int64_t>(&v)) return format_number(*i);
+  return std::get<std::string>(v);
+}
+
+/// Keys that cannot change the gains: a sweep over them needs each design once.
+bool design_independent(const std::string& key) {
+  for (const char* prefix : {"gust.", "simulation.", "initial.", "sweep."})
+    if (key.rfind(prefix, 0) == 0) return true;
+  return false;
+}
+
+/// Runs fn(i) for i in [0, count) on `jobs` threads (work taken in index order from a shared
+/// counter); `tick(done)` is called on the calling thread about ten times a second. The first
+/// exception (lowest index) is rethrown after every thread has finished.
+template <class Fn, class Tick>
+void parallel_for(std::size_t count, unsigned jobs, Fn&& fn, Tick&& tick) {
+  std::atomic<std::size_t> next{0};
+  std::atomic<std::size_t> done{0};
+  std::mutex mutex;
+  std::condition_variable finished;
+  std::exception_ptr error;
+  std::size_t error_index = count;
+  const auto worker = [&] {
+    for (;;) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= count) return;
+      try {
+        fn(i);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (i < error_index) {
+          error_index = i;
+          error = std::current_exception();
+        }
+        next.store(count);  // stop taking work
+      }
+      {
+        const std::lock_guard<std::mutex> lock(mutex);
+        done.fetch_add(1);
+      }
+      finished.notify_one();
+    }
+  };
+  // Workers on their own threads (even one), so this thread can draw the progress.
+  const unsigned threads = static_cast<unsigned>(std::min<std::size_t>(std::max(1u, jobs), std::max<std::size_t>(count, 1)));
+  std::vector<std::thread> pool;
+  pool.reserve(threads);
+  for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
+  {
+    std::unique_lock<std::mutex> lock(mutex);
+    while (done.load() < count && !error) {
+      finished.wait_for(lock, std::chrono::milliseconds(100));
+      lock.unlock();
+      tick(done.load());
+      lock.lock();
+    }
+  }
+  for (std::thread& t : pool) t.join();
+  tick(done.load());
+  if (error) std::rethrow_exception(error);
+}
+
+struct Point {
+  std::size_t value = 0;   ///< index into sweep.values
+  std::int64_t seed = 1;
+  std::size_t design = 0;  ///< index into the designs
+};
+
+/// One design's outcome.
+struct DesignOutcome {
+  std::optional<DesignRow> row;  ///< empty: no gains (message says why)
+  std::string message;
+};
+
+/// One point's outcome.
+struct PointOutcome {
+  std::vector<std::string> fields;
+  std::string message;
+  enum class Kind { ok, uncertified, no_gains, integrator_failure } kind = Kind::ok;
+};
+
+std::string optional_field(const std::optional<double>& x) { return format_optional(x); }
+
+/// Clears the progress line on destruction (also when the sweep throws).
+class ProgressLine {
+ public:
+  explicit ProgressLine(bool enabled) : enabled_(enabled), start_(Clock::now()) {}
+  ProgressLine(const ProgressLine&) = delete;
+  ProgressLine& operator=(const ProgressLine&) = delete;
+  ~ProgressLine() { clear(); }
+  void clear() {
+    if (enabled_ && drawn_) std::fputs("\r\033[K", stderr);
+    drawn_ = false;
+  }
+  void draw(std::size_t done, std::size_t total) {
+    if (!enabled_ || total == 0) return;
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+    constexpr int width = 30;
+    const int filled = static_cast<int>(width * done / total);
+    char bar[width + 1];
+    for (int i = 0; i < width; ++i) bar[i] = i < filled ? '#' : '.';
+    bar[width] = '\0';
+    char eta[32] = "--";
+    if (done > 0 && done < total) {
+      std::snprintf(eta, sizeof eta, "%.1f s", elapsed * static_cast<double>(total - done) / static_cast<double>(done));
+    } else if (done == total) {
+      std::snprintf(eta, sizeof eta, "0 s");
+    }
+    std::fprintf(stderr, "\r\033[Ksweep [%s] %zu/%zu points, %.1f s elapsed, ~%s left", bar, done, total, elapsed, eta);
+    std::fflush(stderr);
+    drawn_ = true;
+  }
+
+ private:
+  bool enabled_;
+  bool drawn_ = false;
+  Clock::time_point start_;
+};
+
+}  // namespace
+
+const std::vector<std::string>& sweep_columns() {
+  static const std::vector<std::string> columns{"seed",   "design",       "c_sigma_bar", "c_omega_bar",
+                                                "rms_h1", "rms_h1_bar",   "rms_h1_open", "l2_gain",
+                                                "l2_gain_open", "max_h1", "status"};
+  return columns;
+}
+
+Shard parse_shard(const std::string& text) {
+  const std::size_t slash = text.find('/');
+  const auto number = [&](const std::string& part, std::size_t& out) {
+    if (part.empty() || part.size() > 9 || part.find_first_not_of("0123456789") != std::string::npos) return false;
+    out = static_cast<std::size_t>(std::stoul(part));
+    return true;
+  };
+  Shard s;
+  if (slash == std::string::npos || !number(text.substr(0, slash), s.index) || !number(text.substr(slash + 1), s.count) ||
+      s.count == 0 || s.index == 0 || s.index > s.count)
+    throw Error(ExitCode::usage, "--shard: expected K/N with 1 <= K <= N (e.g. --shard 2/8), got \"" + text + "\"");
+  return s;
+}
+
+PointRange shard_range(std::size_t points, const Shard& shard) noexcept {
+  // 64-bit products: points < 2^32 and count < 10^9 keep them exact.
+  const auto bound = [&](std::size_t k) {
+    return static_cast<std::size_t>(static_cast<unsigned long long>(points) * k / shard.count);
+  };
+  return {bound(shard.index - 1), bound(shard.index)};
+}
+
+SweepResult compute_sweep(const std::string& path, const std::vector<Override>& overrides,
+                          const SweepOptions& options) {
+  const auto start = Clock::now();
+  const Scenario base = load_scenario(path, overrides);
+  if (!base.sweep)
+    throw ScenarioError({Diagnostic{base.where(""), "sweep",
+                                    "required table is missing (expected [sweep] with parameter and values: "
+                                    "`nlhinf sweep` runs one point per value)"}});
+  if (!base.simulation.duration)
+    throw ScenarioError({Diagnostic{base.where("simulation"), "simulation.duration",
+                                    "required key is missing (expected a number > 0: the simulated time in s "
+                                    "of every point)"}});
+  const SweepSpec& spec = *base.sweep;
+  const std::vector<std::int64_t> seeds =
+      spec.seeds.empty() ? std::vector<std::int64_t>{base.gust.seed.value_or(1)} : spec.seeds;
+  const bool designs_given = !spec.designs.empty();
+  const std::vector<DesignMethod> designs = designs_given ? spec.designs : std::vector<DesignMethod>{base.controller.design};
+  const bool open_loop = base.controller.mode == Mode::open_loop;
+
+  // Every (value, design) scenario, validated before anything runs.
+  const std::size_t V = spec.values.size(), S = seeds.size(), D = designs.size();
+  std::vector<Scenario> scenarios;
+  scenarios.reserve(V * D);
+  for (std::size_t v = 0; v < V; ++v) {
+    for (std::size_t d = 0; d < D; ++d) {
+      std::vector<Override> point = overrides;
+      point.push_back({spec.parameter, toml_value(spec.values[v])});
+      if (designs_given) point.push_back({"controller.design", "\"" + std::string(name_of(designs[d])) + "\""});
+      scenarios.push_back(load_scenario(path, point));
+    }
+  }
+  const auto scenario_of = [&](std::size_t v, std::size_t d) -> const Scenario& { return scenarios[v * D + d]; };
+
+  std::vector<std::string> columns{spec.parameter};
+  for (const std::string& c : sweep_columns()) columns.push_back(c);
+  SweepResult result{CsvTable(std::move(columns)), 0, 0, 0, 0, {}, 0, 1};
+  result.points = V * S * D;
+  const PointRange range = shard_range(result.points, options.shard);
+  const auto point_at = [&](std::size_t p) {
+    return Point{p / (S * D), seeds[(p / D) % S], p % D};
+  };
+  const unsigned jobs = options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
+  result.jobs = jobs;
+
+  // The distinct designs this shard needs, computed once each (in parallel: each is deterministic).
+  const bool shared_designs = design_independent(spec.parameter);
+  const auto design_key = [&](const Point& p) { return shared_designs ? p.design : p.value * D + p.design; };
+  std::map<std::size_t, std::size_t> design_slot;  // design key → index into design_outcomes
+  std::vector<std::size_t> design_keys;
+  if (!open_loop) {
+    for (std::size_t p = range.first; p < range.last; ++p) {
+      const std::size_t key = design_key(point_at(p));
+      if (design_slot.emplace(key, design_keys.size()).second) design_keys.push_back(key);
+    }
+  }
+  std::vector<DesignOutcome> design_outcomes(design_keys.size());
+  const std::size_t total_work = design_keys.size() + (range.last - range.first);
+  const auto tick = [&](std::size_t offset) {
+    return [&, offset](std::size_t done) {
+      if (options.progress) options.progress(offset + done, total_work);
+    };
+  };
+  parallel_for(
+      design_keys.size(), jobs,
+      [&](std::size_t i) {
+        const std::size_t key = design_keys[i];
+        const Scenario& s = shared_designs ? scenario_of(0, key) : scenario_of(key / D, key % D);
+        try {
+          design_outcomes[i].row = compute_design(s);
+        } catch (const ScenarioError&) {
+          throw;
+        } catch (const Error& e) {
+          if (e.code() != ExitCode::design_infeasible) throw;
+          std::string text = "design " + std::string(name_of(s.controller.design)) + ": ";
+          for (std::size_t l = 0; l < e.lines().size(); ++l) text += (l ? "; " : "") + e.lines()[l];
+          design_outcomes[i].message = text;
+        }
+      },
+      tick(0));
+
+  // The points.
+  std::vector<PointOutcome> outcomes(range.last - range.first);
+  parallel_for(
+      outcomes.size(), jobs,
+      [&](std::size_t i) {
+        const std::size_t p = range.first + i;
+        const Point pt = point_at(p);
+        Scenario s = scenario_of(pt.value, pt.design);
+        s.gust.seed = pt.seed;
+        PointOutcome& out = outcomes[i];
+        out.fields = {csv_value(spec.values[pt.value]), format_number(pt.seed), std::string(name_of(designs[pt.design]))};
+        const DesignRow* row = nullptr;
+        if (!open_loop) {
+          const DesignOutcome& design = design_outcomes[design_slot.at(design_key(pt))];
+          if (!design.row) {
+            out.kind = PointOutcome::Kind::no_gains;
+            out.fields.resize(1 + sweep_columns().size() - 1);
+            out.fields.push_back("no_gains");
+            out.message = "point " + std::to_string(p + 1) + ": " + design.message;
+            return;
+          }
+          row = &*design.row;
+        }
+        RunRequest request;
+        request.csv = false;
+        request.design = row;
+        try {
+          const RunResult r = compute_run(s, {}, request);
+          const bool certified = row == nullptr || (row->feasible && row->infeasible.empty());
+          out.kind = certified ? PointOutcome::Kind::ok : PointOutcome::Kind::uncertified;
+          const auto number = [](double x) { return std::isnan(x) ? std::string() : format_number(x); };
+          out.fields.push_back(row ? optional_field(row->c_sigma_bar) : std::string());
+          out.fields.push_back(row ? optional_field(row->c_omega_bar) : std::string());
+          out.fields.push_back(number(r.metrics.rms_h1));
+          out.fields.push_back(number(r.metrics.rms_h1_bar));
+          out.fields.push_back(r.open_loop ? number(r.open_loop->rms_h1) : std::string());
+          out.fields.push_back(number(r.metrics.l2_gain));
+          out.fields.push_back(r.open_loop ? number(r.open_loop->l2_gain) : std::string());
+          out.fields.push_back(number(r.metrics.peak_h1));
+          out.fields.push_back(certified ? "ok" : "uncertified");
+        } catch (const ScenarioError&) {
+          throw;
+        } catch (const Error& e) {
+          if (e.code() != ExitCode::numerical_failure) throw;
+          out.kind = PointOutcome::Kind::integrator_failure;
+          out.fields.resize(1 + sweep_columns().size() - 1);
+          out.fields.push_back("integrator_failure");
+          out.message = "point " + std::to_string(p + 1) + " (" + spec.parameter + " = " +
+                        csv_value(spec.values[pt.value]) + ", seed " + format_number(pt.seed) + ", design " +
+                        std::string(name_of(designs[pt.design])) + "): " + (e.lines().empty() ? e.what() : e.lines()[0]);
+        }
+      },
+      tick(design_keys.size()));
+
+  for (const DesignOutcome& d : design_outcomes)
+    if (!d.row) result.messages.push_back(d.message);
+  for (PointOutcome& o : outcomes) {
+    switch (o.kind) {
+      case PointOutcome::Kind::ok: break;
+      case PointOutcome::Kind::uncertified: ++result.uncertified; break;
+      case PointOutcome::Kind::no_gains: ++result.no_gains; break;
+      case PointOutcome::Kind::integrator_failure:
+        ++result.integrator_failures;
+        result.messages.push_back(o.message);
+        break;
+    }
+    result.table.add_row(std::move(o.fields));
+  }
+  result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return result;
+}
+
+void run_sweep(const CommandOptions& options, unsigned jobs, const std::string& shard_text, std::ostream& summary) {
+  std::vector<Override> overrides;
+  overrides.reserve(options.sets.size());
+  for (const std::string& s : options.sets) overrides.push_back(parse_override(s));
+  SweepOptions o;
+  o.jobs = jobs;
+  if (!shard_text.empty()) o.shard = parse_shard(shard_text);
+  ProgressLine progress(isatty(STDERR_FILENO) == 1);
+  o.progress = [&](std::size_t done, std::size_t total) { progress.draw(done, total); };
+  const SweepResult r = compute_sweep(options.scenario, overrides, o);
+
+  // Shard 1 (and the whole sweep) carries the metadata and the header; the others only rows, so
+  // that concatenating the shards in order gives the whole sweep's bytes.
+  std::string text;
+  if (o.shard.index == 1) {
+    CsvTable head(r.table.columns());
+    add_standard_metadata(head, options.scenario, options.sets);
+    head.add_comment("sweep: " + std::to_string(r.points) + " points");
+    text = head.str();
+  }
+  {
+    CsvTable rows(r.table.columns());
+    for (const auto& row : r.table.rows()) rows.add_row(row);
+    std::string body = rows.str();
+    body.erase(0, body.find('\n') + 1);  // the header line
+    text += body;
+  }
+  write_output(options.output, text);
+  progress.clear();
+  const PointRange range = shard_range(r.points, o.shard);
+  summary << "sweep: " << (range.last - range.first) << " of " << r.points << " points";
+  if (o.shard.count > 1) summary << " (shard " << o.shard.index << "/" << o.shard.count << ")";
+  summary << ", " << r.jobs << (r.jobs == 1 ? " thread" : " threads") << ", " << format_number(std::round(r.seconds * 1e3) / 1e3)
+          << " s; " << r.uncertified << " uncertified, " << r.no_gains << " without gains, " << r.integrator_failures
+          << " integrator failures\n";
+  for (const std::string& m : r.messages) summary << "warning: " << m << '\n';
+  if (r.integrator_failures > 0)
+    throw Error(ExitCode::numerical_failure,
+                std::to_string(r.integrator_failures) + " sweep point(s) failed to integrate (status integrator_failure; "
+                                                        "the CSV was written whole)");
+}
+
+}  // namespace nlhinf::cli

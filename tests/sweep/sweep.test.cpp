@@ -1,0 +1,127 @@
+// The sweep's semantics (apps/nlhinf/cli/commands/sweep.hpp): contiguous shards, each point equal
+// to the `run` of the same scenario with the point's overrides, designs shared across gust values,
+// failures reported per row.
+#include <catch2/catch.hpp>
+
+#include <string>
+#include <vector>
+
+#include "cli/commands/run.hpp"
+#include "cli/commands/sweep.hpp"
+#include "cli/errors.hpp"
+#include "cli/number_format.hpp"
+#include "cli/scenario.hpp"
+
+namespace {
+
+using namespace nlhinf::cli;
+
+const std::string kScenario = std::string(NLHINF_SWEEP_TEST_DIR) + "/data/f16_sweep.toml";
+
+std::size_t column(const CsvTable& t, const std::string& name) {
+  for (std::size_t i = 0; i < t.columns().size(); ++i)
+    if (t.columns()[i] == name) return i;
+  FAIL("no column " << name);
+  return 0;
+}
+
+}  // namespace
+
+TEST_CASE("sweep: shards are contiguous, cover every point once and differ in size by at most one") {
+  for (std::size_t points : {0u, 1u, 7u, 12u, 600u, 601u}) {
+    for (std::size_t count : {1u, 2u, 3u, 8u, 13u}) {
+      std::size_t next = 0, smallest = points, largest = 0;
+      for (std::size_t k = 1; k <= count; ++k) {
+        const PointRange r = shard_range(points, Shard{k, count});
+        REQUIRE(r.first == next);
+        REQUIRE(r.last >= r.first);
+        smallest = std::min(smallest, r.last - r.first);
+        largest = std::max(largest, r.last - r.first);
+        next = r.last;
+      }
+      REQUIRE(next == points);
+      REQUIRE(largest - smallest <= 1);
+    }
+  }
+}
+
+TEST_CASE("sweep: --shard accepts K/N with 1 <= K <= N and refuses anything else as a usage error") {
+  const Shard s = parse_shard("2/8");
+  REQUIRE(s.index == 2);
+  REQUIRE(s.count == 8);
+  for (const char* bad : {"0/3", "4/3", "3", "a/b", "1/0", "-1/3", "1/3/4", "", "/", "1 /3"}) {
+    INFO(bad);
+    try {
+      (void)parse_shard(bad);
+      FAIL("accepted");
+    } catch (const Error& e) {
+      REQUIRE(e.code() == ExitCode::usage);
+    }
+  }
+}
+
+TEST_CASE("sweep: every point is the run of the scenario with that value, seed and design, and designs are computed once") {
+  const std::vector<Override> shorter{{"simulation.duration", "1.0"}};
+  SweepOptions options;
+  options.jobs = 2;
+  const SweepResult r = compute_sweep(kScenario, shorter, options);
+  REQUIRE(r.points == 12);
+  REQUIRE(r.table.rows().size() == 12);
+  REQUIRE(r.integrator_failures == 0);
+  REQUIRE(r.uncertified == 6);  // the paper's printed gains violate Eq. (30)
+
+  // Point 7 (0-based 6): scale length 500, seed 2, design bounds.
+  const std::vector<std::string>& row = r.table.rows()[6];
+  REQUIRE(row[0] == "500");
+  REQUIRE(row[1] == "2");
+  REQUIRE(row[2] == "bounds");
+  const Scenario s = load_scenario(kScenario, {{"simulation.duration", "1.0"},
+                                               {"gust.scale_length", "500.0"},
+                                               {"gust.seed", "2"},
+                                               {"controller.design", "\"bounds\""}});
+  const RunResult run = compute_run(s);
+  REQUIRE(row[column(r.table, "rms_h1")] == format_number(run.metrics.rms_h1));
+  REQUIRE(row[column(r.table, "rms_h1_bar")] == format_number(run.metrics.rms_h1_bar));
+  REQUIRE(row[column(r.table, "l2_gain")] == format_number(run.metrics.l2_gain));
+  REQUIRE(row[column(r.table, "rms_h1_open")] == format_number(run.open_loop->rms_h1));
+  REQUIRE(row[column(r.table, "l2_gain_open")] == format_number(run.open_loop->l2_gain));
+  REQUIRE(row[column(r.table, "max_h1")] == format_number(run.metrics.peak_h1));
+  REQUIRE(row[column(r.table, "c_sigma_bar")] == format_number(*run.design->c_sigma_bar));
+  REQUIRE(row[column(r.table, "status")] == "ok");
+
+  // The gust scale length cannot change the gains: every bounds row carries the same ones.
+  for (const auto& other : r.table.rows()) {
+    if (other[2] != "bounds") continue;
+    REQUIRE(other[column(r.table, "c_sigma_bar")] == row[column(r.table, "c_sigma_bar")]);
+    REQUIRE(other[column(r.table, "c_omega_bar")] == row[column(r.table, "c_omega_bar")]);
+  }
+  // Same seed and value, different design: the same gusts, so the same open loop.
+  REQUIRE(r.table.rows()[6][column(r.table, "rms_h1_open")] == r.table.rows()[7][column(r.table, "rms_h1_open")]);
+  // Different seeds: different gusts.
+  REQUIRE(r.table.rows()[4][column(r.table, "rms_h1_open")] != r.table.rows()[6][column(r.table, "rms_h1_open")]);
+}
+
+TEST_CASE("sweep: a point whose integration fails is a row with status integrator_failure and empty numbers") {
+  SweepOptions options;
+  options.jobs = 2;
+  const SweepResult r = compute_sweep(kScenario, {{"simulation.duration", "1.0"}, {"simulation.max_steps", "10"}}, options);
+  REQUIRE(r.integrator_failures == 12);
+  REQUIRE(r.messages.size() == 12);
+  REQUIRE(r.messages[0].find("t = ") != std::string::npos);
+  for (const auto& row : r.table.rows()) {
+    REQUIRE(row.size() == r.table.columns().size());
+    REQUIRE(row.back() == "integrator_failure");
+    REQUIRE(row[column(r.table, "rms_h1")].empty());
+  }
+}
+
+TEST_CASE("sweep: a scenario without [sweep] or without simulation.duration is an invalid scenario") {
+  const std::string no_sweep = std::string(NLHINF_SOURCE_DIR) + "/data/scenarios/f16_gust_L1750.toml";
+  try {
+    (void)compute_sweep(no_sweep, {}, SweepOptions{});
+    FAIL("accepted");
+  } catch (const ScenarioError& e) {
+    REQUIRE(e.code() == ExitCode::invalid_scenario);
+    REQUIRE_THAT(std::string(e.what()), Catch::Matchers::Contains("sweep"));
+  }
+}
