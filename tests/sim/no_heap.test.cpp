@@ -1,9 +1,10 @@
 // No-heap proof for the real-time part of nlhinf::sim (STYLE.md points 3 and 5): the closed-loop
-// right-hand side, a sample, re-normalization and rk4_hold, for every law and gust model, run
+// right-hand side, a sample, re-normalization, rk4_hold and exponential_rk4, for every law and gust model, run
 // without touching the heap (Eigen's EIGEN_RUNTIME_NO_MALLOC check and counting operator new;
 // tests/proofs/no_heap.hpp). Built as its own program: the detector replaces operator new.
 #include "proofs/no_heap_catch.hpp"
 
+#include "nlhinf/sim/exponential_rk4.hpp"
 #include "sim/sim_fixtures.hpp"
 
 using namespace nlhinf;
@@ -25,6 +26,12 @@ void check_loop(const Loop& loop) {
   NLHINF_CHECK_NO_HEAP(Loop::normalize_attitude(x));
   NLHINF_CHECK_NO_HEAP(r = sim::rk4_hold(loop, x, n, 0.01, 18));
   NLHINF_CHECK_NO_HEAP(twin = loop.uncontrolled());
+  // exponential_rk4: the setup (linearization, φ-functions) and the steps.
+  Result<sim::ExponentialRk4<Loop>> etd;
+  NLHINF_CHECK_NO_HEAP(etd = sim::ExponentialRk4<Loop>::create(loop, 0.01));
+  REQUIRE(etd.ok());
+  NLHINF_CHECK_NO_HEAP(x = etd.value.step(x, n));
+  NLHINF_CHECK_NO_HEAP(x = etd.value.step(x, n, etd.value.main_coefficients()));
   CHECK(r.ok());
   CHECK(std::isfinite(dx.sum() + s.h1));
   CHECK(!twin.controlled());
@@ -32,7 +39,7 @@ void check_loop(const Loop& loop) {
 
 }  // namespace
 
-TEST_CASE("sim: the closed-loop right-hand side, samples and rk4_hold allocate nothing (every law, every gust model)", "[no-heap]") {
+TEST_CASE("sim: the closed-loop right-hand side, samples, rk4_hold and exponential_rk4 allocate nothing (every law, every gust model)", "[no-heap]") {
   const Design f16 = f16_design();
   const Design f16_attitude = f16_design(Gains::bounds, true);
   const Design lynx = lynx_design();

@@ -21,10 +21,12 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "nlhinf/detail/finite.hpp"
 #include "nlhinf/sim/cvode_integrator.hpp"
+#include "nlhinf/sim/exponential_rk4.hpp"
 #include "nlhinf/sim/rk4_hold.hpp"
 #include "nlhinf/sim/status.hpp"
 #include "nlhinf/sim/time_grid.hpp"
@@ -36,6 +38,7 @@ enum class Method {
   adams,     ///< CVODE Adams–Moulton (variable step and order)
   bdf,       ///< CVODE BDF (variable step and order)
   rk4_hold,  ///< classical RK4, `substeps` equal steps per hold
+  exponential_rk4,  ///< ETDRK4 on the trim linearization (sim/exponential_rk4.hpp), `substeps` per hold
 };
 
 /// How to integrate.
@@ -44,7 +47,7 @@ struct SimulationOptions {
   double output_step = 0.1; ///< output every output_step (s)
   double hold = 0;          ///< noise hold Δt (s); 0 = no gust noise
   Method method = Method::adams;
-  int substeps = 4;         ///< rk4_hold: RK4 steps per hold
+  int substeps = 4;         ///< rk4_hold, exponential_rk4: steps per hold
   CvodeOptions cvode;       ///< CVODE tolerances and limits; cvode.max_steps bounds rk4_hold's steps too
 };
 
@@ -70,6 +73,28 @@ struct SimulationReport {
   [[nodiscard]] bool ok() const noexcept { return status == IntegrationStatus::ok; }
 };
 
+namespace detail {
+/// True for systems with sim::ClosedLoop's state layout (vehicle, gust filter, quadratures), which
+/// exponential_rk4 needs to split off its linear part.
+template <class System, class = void>
+struct has_loop_layout : std::false_type {};
+template <class System>
+struct has_loop_layout<System, std::void_t<decltype(System::gust_index), decltype(System::gust_size)>>
+    : std::true_type {};
+
+/// exponential_rk4's integrator and coefficient types, or placeholders for other systems.
+template <class System, bool = has_loop_layout<System>::value>
+struct exponential_types {
+  using integrator = int;
+  using coefficients = int;
+};
+template <class System>
+struct exponential_types<System, true> {
+  using integrator = ExponentialRk4<System>;
+  using coefficients = typename ExponentialRk4<System>::Coefficients;
+};
+}  // namespace detail
+
 /// The output times in (0, T]: j·output_step up to T, then T itself if it is not on that grid.
 [[nodiscard]] inline std::vector<double> output_times(double duration, double output_step) {
   const TimeGrid grid(output_step);
@@ -94,8 +119,9 @@ template <class Loop, class NoiseSource, class Sink>
   const std::vector<double> outputs = output_times(end, options.output_step);
 
   // The hold grid: the gust sample time; without noise, one segment (CVODE) or output steps (RK4).
+  const bool fixed_step = options.method == Method::rk4_hold || options.method == Method::exponential_rk4;
   double hold = options.hold;
-  if (!(hold > 0)) hold = options.method == Method::rk4_hold ? options.output_step : end;
+  if (!(hold > 0)) hold = fixed_step ? options.output_step : end;
   const TimeGrid holds(hold);
   std::int64_t hold_count = holds.count_to(end);
   if (hold_count == 0 || std::abs(holds.at(hold_count) - end) > 1e-9 * hold) ++hold_count;
@@ -106,25 +132,59 @@ template <class Loop, class NoiseSource, class Sink>
   std::size_t j = 0;  // next output
   double t = 0;
 
-  if (options.method == Method::rk4_hold) {
+  if (fixed_step) {
     const int substeps = options.substeps < 1 ? 1 : options.substeps;
     const long budget = options.cvode.max_steps;
     SimulationStatistics& st = report.statistics;
-    const auto fail = [&](IntegrationStatus status, double at) {
+    const auto fail = [&](IntegrationStatus status, double at, const char* what = nullptr) {
       report.status = status;
       report.time = at;
-      report.message = status == IntegrationStatus::too_many_steps
+      report.message = what != nullptr ? std::string(what)
+                       : status == IntegrationStatus::too_many_steps
                            ? "step budget of " + std::to_string(budget) + " steps used up"
                            : std::string("the state became NaN or infinite");
       return report;
     };
+
+    // The step: classical RK4, or ETDRK4 with its coefficients for the step size (the main one
+    // hold/substeps, others cached: a shorter last hold, outputs inside holds).
+    const bool exponential = options.method == Method::exponential_rk4;
+    constexpr bool layout = detail::has_loop_layout<Loop>::value;
+    using Exponential = typename detail::exponential_types<Loop>::integrator;
+    Exponential etd{};
+    std::vector<typename detail::exponential_types<Loop>::coefficients> extra;
+    if (exponential) {
+      if constexpr (layout) {
+        const auto created = Exponential::create(loop, hold / substeps);
+        if (!created.ok())
+          return fail(IntegrationStatus::non_finite_state, 0.0,
+                      "exponential_rk4: the linearization at the trim or its matrix exponentials are not finite");
+        etd = created.value;
+      } else {
+        return fail(IntegrationStatus::non_finite_state, 0.0, "exponential_rk4 needs a sim::ClosedLoop");
+      }
+    }
+    const auto advance = [&](const State& y, const Noise& n, double h) -> State {
+      if constexpr (layout) {
+        if (exponential) {
+          const double h0 = etd.step_size();
+          if (std::abs(h - h0) <= 1e-12 * h0) return etd.step(y, n);
+          for (const auto& c : extra)
+            if (std::abs(h - c.h) <= 1e-12 * h0) return etd.step(y, n, c);
+          extra.push_back(etd.coefficients(h));
+          return etd.step(y, n, extra.back());
+        }
+      }
+      return rk4_step(loop, y, n, h);
+    };
+
     for (std::int64_t k = 0; k < hold_count; ++k) {
       const double t_end = hold_end(k);
       const Noise n = noise();
       if (k > 0) Loop::normalize_attitude(x);
       const double h = (t_end - t) / substeps;
       const bool interior_output = j < outputs.size() && outputs[j] < t_end - tolerance;
-      if (!interior_output && st.steps + substeps <= budget) {
+      if (!exponential && !interior_output && st.steps + substeps <= budget) {
         const Rk4HoldResult r = rk4_hold(loop, x, n, t_end - t, substeps);  // the real-time path
         st.steps += r.steps;
         st.rhs_evaluations += 4L * (r.steps + (r.ok() ? 0 : 1));
@@ -134,14 +194,14 @@ template <class Loop, class NoiseSource, class Sink>
           const double a = t + i * h;
           const double b = i + 1 == substeps ? t_end : t + (i + 1) * h;
           while (j < outputs.size() && outputs[j] < b - tolerance) {
-            const State y = rk4_step(loop, static_cast<const State&>(x), n, outputs[j] - a);  // off the trajectory
+            const State y = advance(static_cast<const State&>(x), n, outputs[j] - a);  // off the trajectory
             st.rhs_evaluations += 4;
             if (!nlhinf::detail::all_finite(y)) return fail(IntegrationStatus::non_finite_state, a);
             sink(outputs[j], y);
             ++j;
           }
           if (st.steps >= budget) return fail(IntegrationStatus::too_many_steps, a);
-          const State next = rk4_step(loop, static_cast<const State&>(x), n, h);
+          const State next = advance(static_cast<const State&>(x), n, b - a);
           st.rhs_evaluations += 4;
           if (!nlhinf::detail::all_finite(next)) return fail(IntegrationStatus::non_finite_state, a);
           x = next;

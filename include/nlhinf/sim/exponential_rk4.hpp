@@ -1,0 +1,222 @@
+#pragma once
+/// @file
+/// `exponential_rk4`: the exponential time-differencing fourth-order Runge–Kutta method of Cox &
+/// Matthews ("Exponential time differencing for stiff systems", J. Comput. Phys. 176, 2002,
+/// Eqs. 26–29) for a closed loop ẋ = f(x, n) with the gust noise n held over each step.
+///
+/// Why: the certified gains make the rate loop stiff (F-16, 1.1 × the bounds of Eq. 30: spectral
+/// radius ≈ 1.2e3 /s), so classical RK4 needs ≈ 18 steps per 0.01 s hold only to stay stable. Here
+/// the loop is split as f(x, n) = L (x − x_ref) + N(x, n), L = ∂f/∂x at the trim x_ref (zero
+/// deviation, identity attitude, zero gust state, n = 0), and L is integrated exactly through
+/// e^{Lh} and the φ-functions: the stiffness costs nothing, the step is limited by the accuracy of
+/// the small remainder N (the nonlinear terms, the held noise). The method is exact for
+/// ẋ = L x + c with c constant, so the gust filters (linear, input held) come out exact, and the
+/// closed loop linearized at the trim too.
+///
+/// L covers the vehicle (σ, ω and q when the law has attitude) and the gust filters together, with
+/// the coupling of the gust into the vehicle (the linear part of Eq. 56): the response to the
+/// gust, smooth but fast (filter poles up to πV/(3b) ≈ 17.5 /s), is then exact too, and N holds
+/// only products of small deviations (measured: leaving the coupling in N costs a factor ~700 in
+/// accuracy at one step per hold). L is zero on the four quadrature integrals, where the method
+/// reduces to classical RK4. L is found by central differences of f; its accuracy does not affect
+/// the method's (N is f − L(x − x_ref) with the same L), only how much stiffness is removed.
+///
+/// Coefficients for a step h (with M = hL, φ0(M) = e^M, φ_{k+1}(M) = Σ_j M^j/(j + k + 1)!):
+///   E = e^M, E2 = e^{M/2}, Q = (h/2) φ1(M/2),
+///   f1 = h (φ1 − 3φ2 + 4φ3)(M), f2 = h (φ2 − 2φ3)(M), f3 = h (4φ3 − φ2)(M)
+/// by scaling and squaring of the φ-functions (ExponentialBlock::compute). One step from x
+/// (d = x − x_ref):
+///   a = x_ref + E2 d + Q N(x),           b = x_ref + E2 d + Q N(a),
+///   c = x_ref + E2 (a − x_ref) + Q (2N(b) − N(x)),
+///   x⁺ = x_ref + E d + f1 N(x) + 2 f2 (N(a) + N(b)) + f3 N(c).
+///
+/// Real-time grade for the stepping (Eigen only, noexcept, fixed-size, no heap); computing the
+/// coefficients is a setup step (≈ 30 products of matrices of up to 18 × 18), once per step size.
+
+#include <cmath>
+#include <limits>
+
+#include "nlhinf/core/attitude.hpp"
+#include "nlhinf/core/status.hpp"
+#include "nlhinf/core/types.hpp"
+#include "nlhinf/detail/finite.hpp"
+#include "nlhinf/sim/status.hpp"
+
+namespace nlhinf::sim {
+
+/// The ETDRK4 matrices of one linear block of size N for one step size.
+template <class Scalar, int N>
+struct ExponentialBlock {
+  using Square = Matrix<Scalar, N, N>;
+  Square e = Square::Zero(), e_half = Square::Zero(), q = Square::Zero();
+  Square f1 = Square::Zero(), f2 = Square::Zero(), f3 = Square::Zero();
+
+  /// The coefficients of L for step h (see the file comment); NaN when L h is not finite.
+  ///
+  /// Scaling and squaring for the φ-functions (Skaflestad & Wright, "The scaling and modified
+  /// squaring method for matrix functions related to the exponential", Appl. Numer. Math. 59,
+  /// 2009): with Y = M/2^s, s ≥ 1 and ‖Y‖₁ ≤ 1, φ3(Y) by the degree-18 Taylor polynomial
+  /// (truncation < 1/19! relative), φ_k(Y) = I/k! + Y φ_{k+1}(Y) for k = 2, 1, 0, then s doublings
+  ///   φ_k(2Z) = 2^−k [φ0(Z) φ_k(Z) + Σ_{j=1..k} φ_j(Z)/(k − j)!],
+  /// the one before last giving e^{M/2} and φ1(M/2).
+  [[nodiscard]] static ExponentialBlock compute(const Square& l, Scalar h) noexcept {
+    ExponentialBlock c;
+    if constexpr (N > 0) {
+      const Square m = l * h;
+      if (!nlhinf::detail::all_finite(m)) {
+        c.e = c.e_half = c.q = c.f1 = c.f2 = c.f3 = Square::Constant(std::numeric_limits<Scalar>::quiet_NaN());
+        return c;
+      }
+      const Scalar norm = m.cwiseAbs().colwise().sum().maxCoeff();
+      int s = 1;
+      Scalar scale = Scalar(0.5);
+      while (norm * scale > Scalar(1) && s < 2100) {
+        scale *= Scalar(0.5);
+        ++s;
+      }
+      const Square y = m * scale;
+      const Square id = Square::Identity();
+      constexpr int degree = 18;
+      // φ3(Y) = Σ_j Y^j/(j + 3)!, Horner: 1/3! (I + Y/4 (I + Y/5 (… (I + Y/(degree + 3))))).
+      Square p3 = id;
+      for (int j = degree; j >= 1; --j) {
+        const Square yp = y * p3;
+        p3 = id + yp / Scalar(j + 3);
+      }
+      p3 /= Scalar(6);
+      Square p2 = id / Scalar(2) + y * p3;
+      Square p1 = id + y * p2;
+      Square p0 = id + y * p1;
+      for (int i = 0; i < s; ++i) {
+        if (i + 1 == s) {
+          c.e_half = p0;
+          c.q = (h / Scalar(2)) * p1;
+        }
+        const Square n3 = (p0 * p3 + p1 / Scalar(2) + p2 + p3) / Scalar(8);
+        const Square n2 = (p0 * p2 + p1 + p2) / Scalar(4);
+        const Square n1 = (p0 * p1 + p1) / Scalar(2);
+        const Square n0 = p0 * p0;
+        p0 = n0;
+        p1 = n1;
+        p2 = n2;
+        p3 = n3;
+      }
+      c.e = p0;
+      c.f1 = h * (p1 - Scalar(3) * p2 + Scalar(4) * p3);
+      c.f2 = h * (p2 - Scalar(2) * p3);
+      c.f3 = h * (Scalar(4) * p3 - p2);
+    } else {
+      (void)l;
+      (void)h;
+    }
+    return c;
+  }
+
+  [[nodiscard]] bool finite() const noexcept {
+    if constexpr (N > 0) {
+      return nlhinf::detail::all_finite(e) && nlhinf::detail::all_finite(e_half) && nlhinf::detail::all_finite(q) && nlhinf::detail::all_finite(f1) &&
+             nlhinf::detail::all_finite(f2) && nlhinf::detail::all_finite(f3);
+    } else {
+      return true;
+    }
+  }
+};
+
+/// ETDRK4 for a sim::ClosedLoop (or any System with the same state layout: Scalar, State, Noise,
+/// size, gust_index, gust_size, derivative(x, n), initial_state(σ, ω, q)).
+template <class Loop>
+class ExponentialRk4 {
+ public:
+  using Scalar = typename Loop::Scalar;
+  using State = typename Loop::State;
+  using Noise = typename Loop::Noise;
+  /// The linear block: the vehicle (σ, ω and q) and the gust filters; the quadratures after it.
+  static constexpr int linear_size = Loop::gust_index + Loop::gust_size;
+  using Block = ExponentialBlock<Scalar, linear_size>;
+  using Jacobian = typename Block::Square;
+
+  /// The coefficients of one step size.
+  struct Coefficients {
+    Scalar h = Scalar(0);
+    Block block;
+  };
+
+  ExponentialRk4() noexcept = default;
+
+  /// Linearizes `loop` at its trim and computes the coefficients for steps of h. The loop is
+  /// copied (a small value type). Status::non_finite_input when L or a coefficient is not finite,
+  /// Status::non_positive_sample_time when h is not a finite number > 0.
+  [[nodiscard]] static Result<ExponentialRk4> create(const Loop& loop, Scalar h) noexcept {
+    ExponentialRk4 r;
+    if (!(h > Scalar(0)) || !std::isfinite(static_cast<double>(h))) return {Status::non_positive_sample_time, r};
+    r.loop_ = loop;
+    r.reference_ = loop.initial_state(Vector3<Scalar>::Zero(), Vector3<Scalar>::Zero(), identity_quaternion<Scalar>());
+    const Noise zero = Noise::Zero();
+    // Central differences with step 1e-6 (the reference entries are 0 or 1): truncation
+    // O(1e-12 |f'''|), rounding O(1e-10 |f|). Either only moves a little stiffness from L to N.
+    for (int j = 0; j < linear_size; ++j) {
+      State plus = r.reference_, minus = r.reference_;
+      plus(j) += Scalar(1e-6);
+      minus(j) -= Scalar(1e-6);
+      const State column = (loop.derivative(plus, zero) - loop.derivative(minus, zero)) / Scalar(2e-6);
+      r.l_.col(j) = column.template head<linear_size>();
+    }
+    if (!nlhinf::detail::all_finite(r.l_)) return {Status::non_finite_input, r};
+    r.main_ = r.coefficients(h);
+    if (!r.main_.block.finite()) return {Status::non_finite_input, r};
+    return {Status::ok, r};
+  }
+
+  /// The coefficients for another step size (a short last hold, an output inside a hold).
+  [[nodiscard]] Coefficients coefficients(Scalar h) const noexcept { return {h, Block::compute(l_, h)}; }
+
+  [[nodiscard]] const Coefficients& main_coefficients() const noexcept { return main_; }
+  [[nodiscard]] Scalar step_size() const noexcept { return main_.h; }
+  /// L: ∂f/∂x of the vehicle and gust rows and columns at the trim.
+  [[nodiscard]] const Jacobian& jacobian() const noexcept { return l_; }
+  [[nodiscard]] const State& reference() const noexcept { return reference_; }
+
+  /// N(x, n) = f(x, n) − L (x − x_ref) (L zero on the quadratures).
+  [[nodiscard]] State remainder(const State& x, const Noise& n) const noexcept {
+    State r = loop_.derivative(x, n);
+    r.template head<linear_size>() -= l_.lazyProduct((x - reference_).template head<linear_size>());
+    return r;
+  }
+
+  /// One step of the main step size.
+  [[nodiscard]] State step(const State& x, const Noise& n) const noexcept { return step(x, n, main_); }
+
+  /// One step of c.h (Cox & Matthews 2002, Eqs. 26–29; see the file comment).
+  [[nodiscard]] State step(const State& x, const Noise& n, const Coefficients& c) const noexcept {
+    const Scalar h = c.h;
+    const Block& k = c.block;
+    const State d = x - reference_;
+    const State nx = remainder(x, n);
+    const State e2d = apply(k.e_half, Scalar(1), d);
+    const State a = reference_ + e2d + apply(k.q, h / Scalar(2), nx);
+    const State na = remainder(a, n);
+    const State b = reference_ + e2d + apply(k.q, h / Scalar(2), na);
+    const State nb = remainder(b, n);
+    const State cs = reference_ + apply(k.e_half, Scalar(1), State(a - reference_)) +
+                     apply(k.q, h / Scalar(2), State(Scalar(2) * nb - nx));
+    const State nc = remainder(cs, n);
+    // The weights for L = 0 (the quadratures): f1 = f3 = h/6, 2 f2 = h/3, as classical RK4.
+    return reference_ + apply(k.e, Scalar(1), d) + apply(k.f1, h / Scalar(6), nx) +
+           apply(k.f2, h / Scalar(6), State(Scalar(2) * (na + nb))) + apply(k.f3, h / Scalar(6), nc);
+  }
+
+ private:
+  /// [B v_linear; s v_quadratures]: the block matrix B, and s, the same coefficient for L = 0.
+  [[nodiscard]] static State apply(const Jacobian& b, Scalar s, const State& v) noexcept {
+    State r = s * v;
+    r.template head<linear_size>() = b.lazyProduct(v.template head<linear_size>());
+    return r;
+  }
+
+  Loop loop_;
+  State reference_ = State::Zero();
+  Jacobian l_ = Jacobian::Zero();
+  Coefficients main_;
+};
+
+}  // namespace nlhinf::sim
