@@ -8,6 +8,17 @@ target_compile_definitions(cli_unit PRIVATE
   NLHINF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   NLHINF_CLI_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
+# Interrupted output: write_output under signals, exceptions and write errors (forked children),
+# and a real `nlhinf run` stopped by SIGINT/SIGTERM while it computes and while it writes.
+find_package(Threads REQUIRED)
+nlhinf_add_catch_test(cli_interrupt
+  SOURCES interrupt.test.cpp
+  LIBRARIES nlhinf_cli Threads::Threads)
+target_compile_definitions(cli_interrupt PRIVATE
+  NLHINF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  NLHINF_BINARY="$<TARGET_FILE:nlhinf_app>")
+add_dependencies(cli_interrupt nlhinf_app)
+
 set(_scenarios "${PROJECT_SOURCE_DIR}/data/scenarios")
 set(_bad "${PROJECT_SOURCE_DIR}/tests/data/bad")
 set(_cli_data "${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -82,31 +93,8 @@ nlhinf_cli_test("check accepts the example scenario of CONTRACT.md (every key of
   ARGS check ${_cli_data}/contract_example.toml STDOUT "^ok\n$" STDERR "^$")
 nlhinf_cli_test("check accepts an open_loop scenario (valid to run, nothing to design)"
   ARGS check ${_bad}/open_loop_design.toml STDOUT "^ok\n$")
-nlhinf_cli_test("check: Dryden at hover is a scenario error naming gust.model and suggesting gauss_markov (ERRATA 13)"
-  ARGS check ${_bad}/dryden_at_hover.toml EXIT 3 STDOUT "^$"
-  STDERR "dryden_at_hover.toml${_position}gust.model: the Dryden gust model is undefined at hover.*use gust.model = \"gauss_markov\"")
-nlhinf_cli_test("check: Dryden needs vehicle.span and gust.scale_length (Fig. 2)"
-  ARGS check ${_bad}/dryden_without_span.toml EXIT 3
-  STDERR "dryden_without_span.toml${_position}vehicle.span: required key is missing \\(expected a number > 0: the wing span b"
-         "dryden_without_span.toml${_position}gust.scale_length: required key is missing")
-nlhinf_cli_test("check: gauss_markov needs force_intensity, moment_intensity (each >= 0) and correlation_time"
-  ARGS check ${_bad}/gauss_markov_incomplete.toml EXIT 3
-  STDERR "gust.force_intensity: required key is missing" "gust.correlation_time: required key is missing"
-         "gauss_markov_incomplete.toml:17:20: gust.moment_intensity: expected an array of 3 numbers >= 0 \\(got -2 as element 2\\)")
-nlhinf_cli_test("check reports every problem of a file, each with file:line:col and key"
-  ARGS check ${_bad}/many_problems.toml EXIT 3 STDOUT "^$"
-  STDERR "many_problems.toml:1:10: schema: unsupported schema version"
-         "many_problems.toml:2:9: units: expected \"imperial\" or \"si\" \\(got string \"metric\"\\)"
-         "many_problems.toml:4:8: vehicle.mass: expected a number > 0 \\(got 0\\)"
-         "many_problems.toml:5:11: vehicle.inertia.zz: required key is missing"
-         "many_problems.toml:7:12: trim.velocity: expected an array of 3 numbers \\(got an array of 2 elements\\)"
-         "many_problems.toml:8:1: controller.c_omega: required key is missing"
-         "many_problems.toml:12:11: controller.c_sigma: expected a number >= 0 \\(got -1\\)"
-         "many_problems.toml:15:15: simulation.output_step: must not exceed simulation.duration"
-         "many_problems.toml:16:10: simulation.method: expected \"adams\", \"bdf\" or \"rk4_hold\""
-         "many_problems.toml:17:12: simulation.substeps: expected an integer >= 1"
-         "many_problems.toml:20:16: gust.scale_length: expected a number > 0"
-         "many_problems.toml:21:8: gust.seed: expected an integer >= 0 \\(got 1.5\\)")
+# The bad scenarios (exit code, file:line:col, key, message, no output) are the table-driven corpus
+# at the end of this file; every one of them runs against check as well.
 
 # ---- design ----------------------------------------------------------------------------------
 nlhinf_cli_test("design of the paper's printed F-16 gains: lambda_max_bar = +0.2674, bound 0.8165, feasible 0 (ERRATA Sec. VII.D)"
@@ -156,13 +144,6 @@ nlhinf_cli_test("numbers print in shortest round-trip form: rho_u = 0.1 prints a
 nlhinf_cli_test("--set overrides a key of the vehicle file"
   ARGS design ${_scenarios}/f16_velocity_body_rate.toml --set vehicle.mass=700 --set "trim.velocity=[400, 0, 0]"
   CSV "c_sigma_bar=^0\\.0356$" "bound_c_sigma_bar=^0\\.81649658")
-nlhinf_cli_test("design min_energy with beta >= 0 is an invalid scenario naming controller.beta (exit 3)"
-  ARGS design ${_bad}/min_energy_design.toml -o @WORK@/out.csv EXIT 3
-  STDERR "min_energy_design.toml:13:8: controller.beta: expected a number < 0 \\(got 0.5\\)"
-  NO_FILES)
-nlhinf_cli_test("design of an open_loop scenario is a scenario error naming controller.mode (exit 3)"
-  ARGS design ${_bad}/open_loop_design.toml -o @WORK@/out.csv EXIT 3
-  STDERR "open_loop_design.toml:8:8: controller.mode: mode open_loop has no gains to design" NO_FILES)
 
 # ---- run -------------------------------------------------------------------------------------
 set(_run_header "t,u,v,w,p,q,r,U,V,W,P,Q,R,eta,eps1,eps2,eps3,fx,fy,fz,l,m,n,dx,dy,dz,dl,dm,dn,gu,gv,gw,gp,gq,gr,h1,E")
@@ -248,64 +229,75 @@ nlhinf_cli_test("a failing design leaves an existing output file untouched"
   ARGS design ${_bad}/gamma_not_above_rho_u.toml -o @WORK@/out.csv EXIT 3
   SEED out.csv FILES out.csv)
 
-# ---- bad inputs: exit code, file:line:col and key, and no output file --------------------------
-function(nlhinf_cli_bad_input name file exit)
-  nlhinf_cli_test("bad input, ${name}"
-    ARGS design ${_bad}/${file} -o @WORK@/out.csv
-    EXIT ${exit} STDOUT "^$" STDERR ${ARGN} NO_FILES)
-endfunction()
-nlhinf_cli_bad_input("malformed TOML: exit 3 with toml++'s position" malformed_toml.toml 3
-  "^error: [^\n]*malformed_toml.toml:3:8: invalid TOML: ")
-nlhinf_cli_bad_input("unknown key gama: suggests gamma" unknown_key_gama.toml 3
-  "unknown_key_gama.toml:9:1: controller.gama: unknown key \\(did you mean 'gamma'\\?\\)")
-nlhinf_cli_bad_input("wrong type: a string where a number is expected" wrong_type.toml 3
-  "wrong_type.toml:9:9: controller.gamma: expected a number > 0 \\(got string \"two\"\\)")
-nlhinf_cli_bad_input("missing schema" missing_schema.toml 3
-  "missing_schema.toml:1:1: schema: required key is missing")
-nlhinf_cli_bad_input("negative mass" negative_mass.toml 3
-  "negative_mass.toml:3:8: vehicle.mass: expected a number > 0 \\(got -636.6\\)")
-nlhinf_cli_bad_input("inertia not positive definite (MassProperties::create)" inertia_not_spd.toml 3
-  "inertia_not_spd.toml:5:11: vehicle.inertia: inertia matrix is not positive definite")
-nlhinf_cli_bad_input("nan in an array" nan_value.toml 3
-  "nan_value.toml:6:12: trim.velocity: expected an array of 3 finite numbers \\(got nan as element 2\\)")
-nlhinf_cli_bad_input("gamma <= rho_u: the problem has no solution" gamma_not_above_rho_u.toml 3
-  "gamma_not_above_rho_u.toml:9:9: controller.gamma: gamma must exceed rho_u: with gamma <= rho_u the H-infinity problem has no solution")
-nlhinf_cli_bad_input("velocity_attitude with a non-zero trim body rate" attitude_with_body_rate.toml 3
-  "attitude_with_body_rate.toml:7:13: trim.body_rate: controller.mode = \"velocity_attitude\" needs trim.body_rate = \\[0, 0, 0\\]")
-nlhinf_cli_bad_input("hover with a non-zero trim velocity" hover_with_trim.toml 3
-  "hover_with_trim.toml:6:12: trim.velocity: controller.mode = \"hover\" needs trim.velocity = \\[0, 0, 0\\]")
-nlhinf_cli_bad_input("margin <= 1" margin_not_above_one.toml 3
-  "margin_not_above_one.toml:12:10: controller.margin: expected a number > 1 \\(got 1\\)")
-nlhinf_cli_bad_input("reference speed missing when U0 = 0" reference_speed_needed.toml 3
-  "reference_speed_needed.toml:5:1: trim.reference_speed: required when U0")
-nlhinf_cli_bad_input("missing vehicle file: exit 6 naming the path and vehicle.file" missing_vehicle_file.toml 6
-  "missing_vehicle_file.toml:3:8: vehicle.file: cannot read vehicle file '[^']*no_such_vehicle.toml': No such file or directory")
-nlhinf_cli_bad_input("errors inside a vehicle file name the vehicle file" vehicle_file_errors.toml 3
-  "vehicles/bad_vehicle.toml:6:1: vehicle.mas: unknown key \\(did you mean 'mass'\\?\\)"
-  "vehicles/bad_vehicle.toml:7:38: vehicle.inertia.zz: expected a number \\(got string"
-  "vehicles/bad_vehicle.toml:9:2: trim: not allowed in a vehicle file"
-  "vehicles/bad_vehicle.toml:4:1: vehicle.mass: required key is missing")
-nlhinf_cli_bad_input("empty file" empty.toml 3
-  "empty.toml:1:1: schema: required key is missing" "empty.toml:1:1: vehicle: required table is missing")
-nlhinf_cli_bad_input("sweep of an unknown key, negative seed, unknown design" bad_sweep.toml 3
-  "bad_sweep.toml:14:13: sweep.parameter: .*did you mean 'gust.scale_length'"
-  "bad_sweep.toml:16:13: sweep.seeds: element 2: expected an integer >= 0"
-  "bad_sweep.toml:17:21: sweep.designs: element 2: ")
-nlhinf_cli_test("bad input, scenario path that is a folder: exit 6"
-  ARGS design ${_bad} -o @WORK@/out.csv EXIT 6
-  STDERR "^error: cannot read scenario file '[^']*': is a directory\n$" NO_FILES)
-nlhinf_cli_test("bad input, missing scenario file: exit 6 naming the path"
-  ARGS design ${_bad}/no_such_scenario.toml -o @WORK@/out.csv EXIT 6
-  STDERR "^error: cannot read scenario file '[^']*no_such_scenario.toml': No such file or directory\n$" NO_FILES)
-nlhinf_cli_test("bad input, --set value that is not TOML names --set KEY"
-  ARGS design ${_scenarios}/f16_velocity_body_rate.toml --set controller.gamma=abc -o @WORK@/out.csv EXIT 3
-  STDERR "^error: --set controller.gamma: 'abc' is not a TOML value" NO_FILES)
-nlhinf_cli_test("bad input, --set value out of range names --set KEY"
-  ARGS design ${_scenarios}/f16_velocity_body_rate.toml --set controller.gamma=0.5 -o @WORK@/out.csv EXIT 3
-  STDERR "^error: --set controller.gamma: gamma must exceed rho_u" NO_FILES)
-nlhinf_cli_test("bad input, --set string without quotes suggests quoting"
-  ARGS design ${_scenarios}/f16_velocity_body_rate.toml --set controller.design=bounds -o @WORK@/out.csv EXIT 3
-  STDERR "--set controller.design: 'bounds' is not a TOML value.*TOML strings need quotes" NO_FILES)
-nlhinf_cli_test("bad input, unknown --set key suggests the nearest key"
-  ARGS design ${_scenarios}/f16_velocity_body_rate.toml --set controller.gama=3 -o @WORK@/out.csv EXIT 3
-  STDERR "^error: --set controller.gama: unknown key \\(did you mean 'gamma'\\?\\)" NO_FILES)
+# ---- bad inputs: the table-driven corpus tests/data/bad/*.toml ------------------------------------
+# Each file says what is wrong with it and what must happen (tests/data/bad/README.md); it runs
+# against every command its "# commands:" line names (default: check, run -o, design -o) and
+# bad_input.cmake checks the exit code, every expected "FILE:LINE:COL: KEY: message" line, that
+# stderr holds only error lines and stdout nothing, and that the output folder stays empty. Adding a
+# case is adding a file (re-run cmake: the glob is CONFIGURE_DEPENDS).
+file(GLOB _bad_cases CONFIGURE_DEPENDS "${_bad}/*.toml")
+list(LENGTH _bad_cases _bad_count)
+if(_bad_count LESS 40)
+  message(FATAL_ERROR "the bad-input corpus has ${_bad_count} cases, at least 40 are expected")
+endif()
+foreach(case_file IN LISTS _bad_cases)
+  get_filename_component(case_name "${case_file}" NAME)
+  # Lines as a list: ';' and brackets would split or join list elements, so they are masked.
+  file(READ "${case_file}" case_text)
+  string(REPLACE ";" "<semicolon>" case_text "${case_text}")
+  string(REPLACE "[" "<lb>" case_text "${case_text}")
+  string(REPLACE "]" "<rb>" case_text "${case_text}")
+  string(REPLACE "\n" ";" directives "${case_text}")
+  list(FILTER directives INCLUDE REGEX "^# (case|commands|timeout|expect)")
+  set(description "")
+  set(commands check run design)
+  set(timeout 30)
+  set(expects 0)
+  foreach(line IN LISTS directives)
+    if(line MATCHES "^# case: (.+)$")
+      string(REPLACE "<lb>" "[" description "${CMAKE_MATCH_1}")
+      string(REPLACE "<rb>" "]" description "${description}")
+      if(description MATCHES "<semicolon>")
+        message(FATAL_ERROR "${case_file}: ';' cannot be part of a test name")
+      endif()
+    elseif(line MATCHES "^# commands: (.+)$")
+      separate_arguments(commands UNIX_COMMAND "${CMAKE_MATCH_1}")
+    elseif(line MATCHES "^# timeout: ([0-9]+)$")
+      set(timeout "${CMAKE_MATCH_1}")
+    elseif(line MATCHES "^# expect(<lb>[a-z]+<rb>)?: ")
+      math(EXPR expects "${expects} + 1")
+    endif()
+  endforeach()
+  if(description STREQUAL "" OR expects EQUAL 0)
+    message(FATAL_ERROR "${case_file}: a bad-input case needs a '# case:' line and at least one '# expect:' line")
+  endif()
+  foreach(command IN LISTS commands)
+    if(NOT command MATCHES "^(check|run|design|sweep)$")
+      message(FATAL_ERROR "${case_file}: unknown command '${command}' in '# commands:'")
+    endif()
+    set(shown_command "${command}")
+    if(NOT command STREQUAL "check")
+      set(shown_command "${command} -o")
+    endif()
+    string(REGEX REPLACE "\\.toml$" "" id "${case_name}")
+    set(test_name "cli: bad input ${case_name}, ${shown_command}: ${description}")
+    add_test(NAME "${test_name}"
+             COMMAND ${CMAKE_COMMAND} -DNLHINF=$<TARGET_FILE:nlhinf_app> -DCASE_FILE=${case_file}
+                     -DVERB=${command} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work/bad_${id}_${command}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.cmake)
+    set_tests_properties("${test_name}" PROPERTIES TIMEOUT ${timeout})
+  endforeach()
+endforeach()
+
+# ---- the format documents ---------------------------------------------------------------------------
+foreach(doc scenario csv)
+  if(doc STREQUAL "scenario")
+    set(name "cli: docs/scenario-format.md documents every key of the schema, and its complete examples pass check")
+  else()
+    set(name "cli: docs/csv-format.md documents every column and metadata line of design, run, sweep and linearize")
+  endif()
+  add_test(NAME "${name}"
+           COMMAND ${CMAKE_COMMAND} -DNLHINF=$<TARGET_FILE:nlhinf_app> -DSOURCE=${PROJECT_SOURCE_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work/doc_${doc} -DMODE=${doc}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/doc_check.cmake)
+endforeach()

@@ -244,7 +244,7 @@ TEST_CASE("scenario: unreadable files are file I/O errors (exit 6) naming the pa
     FAIL("accepted a missing vehicle file");
   } catch (const Error& e) {
     CHECK(e.code() == ExitCode::file_io);
-    CHECK_THAT(e.what(), Catch::Contains("--set vehicle.file: vehicle.file: cannot read vehicle file"));
+    CHECK_THAT(e.what(), Catch::Contains("--set vehicle.file: cannot read vehicle file"));  // the key once
     CHECK_THAT(e.what(), Catch::Contains("no_such_vehicle.toml"));
   }
 }
@@ -269,4 +269,39 @@ TEST_CASE("schema: unknown keys suggest the nearest key of the same table, else 
                           "simulation.atol", "simulation.method", "simulation.substeps", "sweep.parameter",
                           "sweep.values", "sweep.seeds", "sweep.designs", "vehicle.file"})
     CHECK(find_key(key) != nullptr);
+}
+
+TEST_CASE("schema: suggestions stay cheap for absurd names, and mirror the lower triangle of I_M") {
+  const std::string huge(1000000, 'k');
+  CHECK(edit_distance(std::string(3000, 'a'), std::string(3000, 'b')) == 3000);  // three rows, not a matrix
+  CHECK(unknown_key_hint("controller." + huge).rfind("valid keys of [controller]: mode, gamma", 0) == 0);
+  CHECK(unknown_key_hint(huge).rfind("valid top-level keys: schema, units", 0) == 0);
+  CHECK(unknown_key_hint("vehicle.inertia.zx") ==
+        "did you mean 'xz'? I_M is symmetric: each product of inertia is given once, as xy, xz or yz");
+  CHECK(unknown_key_hint("vehicle.inertia.yx", true, true).rfind("did you mean 'vehicle.inertia.xy'?", 0) == 0);
+  CHECK(unknown_key_hint("nosuchtable.key") == "no table of the scenario has that name");
+}
+
+TEST_CASE("scenario: a table given as another type is reported once, not also as missing") {
+  const auto ds = problems(std::string(kInline).replace(std::string(kInline).find("[vehicle]"), 9, "vehicle = 3\n[vehicle2]"));
+  CHECK(mentions(ds, "vehicle", "expected a table (got integer 3)"));
+  for (const Diagnostic& d : ds) CHECK_FALSE((d.key == "vehicle" && d.message.find("missing") != std::string::npos));
+}
+
+TEST_CASE("scenario: scales that overflow double precision are a scenario error, not a core assertion") {
+  const std::string text = std::string(kInline).replace(std::string(kInline).find("mass = 636.6"), 12, "mass = 1e-308");
+  const auto ds = problems(text);
+  REQUIRE(ds.size() == 1);
+  CHECK(ds.front().key == "vehicle.mass");
+  CHECK_THAT(ds.front().message, Catch::StartsWith("the scales of Sec. VII.B overflow or underflow"));
+  CHECK(ds.front().where.line == 3);
+}
+
+TEST_CASE("scenario: time grids are bounded (a 1e300 s run would never end)") {
+  const auto ds = problems(std::string(kInline) + "[simulation]\nduration = 1e300\n");
+  REQUIRE(ds.size() == 1);
+  CHECK(ds.front().key == "simulation.duration");
+  CHECK_THAT(ds.front().message, Catch::Contains("1e+302 output rows; at most 1e+09 are supported"));
+  CHECK(ds.front().where.line == 15);
+  CHECK(ds.front().where.column == 12);
 }

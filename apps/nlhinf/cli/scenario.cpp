@@ -13,10 +13,12 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <limits>
+#include <set>
 #include <utility>
 
 #include <toml++/toml.h>
@@ -68,6 +70,7 @@ std::string_view name_of(IntegrationMethod m) noexcept {
     case IntegrationMethod::adams: return "adams";
     case IntegrationMethod::bdf: return "bdf";
     case IntegrationMethod::rk4_hold: return "rk4_hold";
+    case IntegrationMethod::exponential_rk4: return "exponential_rk4";
   }
   return "?";
 }
@@ -114,6 +117,13 @@ Location location_of(const toml::source_region& r) {
   return l;
 }
 
+/// User text quoted in a message, cut to a readable length (a generated file may hold a 1 MB key).
+std::string clipped(std::string_view text) {
+  constexpr std::size_t kShown = 60;
+  if (text.size() <= kShown + 20) return std::string(text);
+  return std::string(text.substr(0, kShown)) + "... (" + std::to_string(text.size()) + " characters)";
+}
+
 /// Collects problems; sorts them scenario file first (by position), then the vehicle file, then --set.
 class Diagnostics {
  public:
@@ -122,6 +132,8 @@ class Diagnostics {
   void add(Location where, std::string key, std::string message) {
     // A --set location already names the key: do not repeat it.
     if (where.line == 0 && where.file == "--set " + key) key.clear();
+    key = clipped(key);
+    if (where.line == 0) where.file = clipped(where.file);
     list_.push_back(Diagnostic{std::move(where), std::move(key), std::move(message)});
   }
   [[nodiscard]] bool empty() const noexcept { return list_.empty(); }
@@ -150,23 +162,46 @@ class Diagnostics {
 
 // ---- reading files -------------------------------------------------------------------------
 
+/// Scenario and vehicle files are a few kB. The limit keeps a wrong path (a log, /dev/zero, a
+/// generated 50 MB file) from exhausting memory or time: such a file is refused before parsing.
+constexpr std::size_t kMaxInputBytes = std::size_t{16} << 20;
+
 /// The whole file; Error(file_io) naming it (and `context`, e.g. "FILE:L:C: vehicle.file: ") when it
-/// cannot be read.
+/// cannot be read or exceeds kMaxInputBytes.
 std::string read_text_file(const fs::path& file, const std::string& what, const std::string& context) {
   const auto fail = [&](const std::string& reason) {
     throw Error(ExitCode::file_io, context + "cannot read " + what + " '" + file.string() + "': " + reason);
   };
+  const auto too_large = [&](const std::string& size) {
+    fail(size + ", larger than the " + std::to_string(kMaxInputBytes >> 20) +
+         " MiB a scenario or vehicle file may have (is it the right file?)");
+  };
   std::error_code ec;
-  const fs::file_status st = fs::status(file, ec);
-  if (st.type() == fs::file_type::not_found) fail(std::strerror(ENOENT));
+  const fs::file_status st = fs::status(file, ec);  // follows symbolic links
+  if (st.type() == fs::file_type::not_found) {
+    // A symbolic link to nothing: say so, the bare "No such file" is confusing next to `ls`.
+    std::error_code link_ec;
+    if (fs::is_symlink(fs::symlink_status(file, link_ec)))
+      fail("a symbolic link to '" + fs::read_symlink(file, link_ec).string() + "', which does not exist");
+    fail(std::strerror(ENOENT));
+  }
   if (ec) fail(ec.message());
   if (fs::is_directory(st)) fail("is a directory");
+  if (fs::is_regular_file(st)) {
+    const std::uintmax_t size = fs::file_size(file, ec);
+    if (!ec && size > kMaxInputBytes) too_large(std::to_string(size) + " bytes");
+  }
   std::ifstream in(file, std::ios::binary);
   if (!in) fail(std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
+  // Read in blocks up to the limit: also bounds devices and pipes, whose size is not known.
+  std::string text;
+  char block[65536];
+  while (in.read(block, sizeof block) || in.gcount() > 0) {
+    text.append(block, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxInputBytes) too_large("more than " + std::to_string(kMaxInputBytes) + " bytes");
+  }
   if (in.bad()) fail("read error");
-  return text.str();
+  return text;
 }
 
 /// Parses TOML; malformed text is a ScenarioError at toml++'s position.
@@ -192,6 +227,7 @@ std::string describe_node(const toml::node& n) {
   if (const auto* f = n.as_floating_point()) return format_number(f->get());
   if (const auto* b = n.as_boolean()) return b->get() ? "boolean true" : "boolean false";
   if (const auto* a = n.as_array()) {
+    if (a->empty()) return "an empty array";
     if (a->size() == 1) return "an array of 1 element";
     return "an array of " + std::to_string(a->size()) + " elements";
   }
@@ -274,7 +310,42 @@ struct Entry {
 struct Layer {
   std::map<std::string, Entry, std::less<>> leaves;
   std::map<std::string, Location, std::less<>> tables;
+  std::set<std::string, std::less<>> invalid;  ///< tables given as something else (already reported)
 };
+
+/// vehicle.inertia written as a 3x3 matrix: say how to write it, and whether it was symmetric.
+std::string inertia_matrix_message(const KeySpec& spec, const toml::node& n) {
+  const std::string expected = "expected a table { xx, yy, zz, xy, xz, yz }";
+  const toml::array* rows = n.as_array();
+  double m[3][3] = {};
+  bool numeric = rows != nullptr && rows->size() == 3;
+  for (std::size_t i = 0; numeric && i < 3; ++i) {
+    const toml::array* row = rows->get(i)->as_array();
+    numeric = row != nullptr && row->size() == 3;
+    for (std::size_t j = 0; numeric && j < 3; ++j) {
+      const toml::node& e = *row->get(j);
+      numeric = e.is_number();
+      if (numeric) m[i][j] = e.is_integer() ? static_cast<double>(e.as_integer()->get()) : e.as_floating_point()->get();
+    }
+  }
+  if (!numeric) return mismatch(spec, n);
+  // The components are given once each, so I_M is symmetric by construction; a matrix is not read.
+  std::string asymmetric;
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = i + 1; j < 3; ++j)
+      if (m[i][j] != m[j][i])
+        asymmetric += (asymmetric.empty() ? "" : ", ") + std::string("[") + std::to_string(i + 1) + "][" +
+                      std::to_string(j + 1) + "] = " + format_number(m[i][j]) + " but [" + std::to_string(j + 1) +
+                      "][" + std::to_string(i + 1) + "] = " + format_number(m[j][i]);
+  if (!asymmetric.empty())
+    return expected + " (got a 3x3 matrix that is not symmetric: " + asymmetric +
+           "; an inertia matrix is symmetric, and each product of inertia is given once)";
+  const auto product = [](double x) { return format_number(x == 0 ? 0.0 : -x); };
+  return expected + " (got a 3x3 matrix; write it as inertia = { xx = " + format_number(m[0][0]) +
+         ", yy = " + format_number(m[1][1]) + ", zz = " + format_number(m[2][2]) + ", xy = " + product(m[0][1]) +
+         ", xz = " + product(m[0][2]) + ", yz = " + product(m[1][2]) +
+         " }: the products enter I_M with a minus sign)";
+}
 
 /// Records every key of `table` under `prefix`; reports unknown keys (and, in a vehicle file,
 /// keys that belong in the scenario).
@@ -298,7 +369,9 @@ void flatten(const toml::table& table, const std::string& prefix, bool vehicle_f
     if (spec->kind == ValueKind::table) {
       const toml::table* sub = node.as_table();
       if (sub == nullptr) {
-        diagnostics.add(location_of(node.source()), path, mismatch(*spec, node));
+        diagnostics.add(location_of(node.source()), path,
+                        path == "vehicle.inertia" ? inertia_matrix_message(*spec, node) : mismatch(*spec, node));
+        layer.invalid.insert(path);
         continue;
       }
       layer.tables.emplace(path, location_of(node.source()));
@@ -343,7 +416,19 @@ class Reader {
   }
   [[nodiscard]] const Location& root() const noexcept { return root_; }
 
+  /// Whether `key` or a table around it was given as something other than a table (reported
+  /// once, where it was written: "missing" would repeat it).
+  [[nodiscard]] bool invalid(std::string_view key) const {
+    for (std::string_view k = key; !k.empty();) {
+      if (merged_.invalid.count(k) != 0) return true;
+      const auto dot = k.rfind('.');
+      k = dot == std::string_view::npos ? std::string_view() : k.substr(0, dot);
+    }
+    return false;
+  }
+
   void missing(std::string_view key, std::string_view why) {
+    if (invalid(key)) return;
     const KeySpec* spec = find_key(key);
     std::string text = spec != nullptr && spec->kind == ValueKind::table ? "required table is missing (expected "
                                                                           : "required key is missing (expected ";
@@ -514,10 +599,14 @@ void validate_vehicle(Reader& r, Scenario& s) {
       return;
     }
     const Vector3<double> values = detail::symmetric_eigenvalues(inertia_matrix(v.inertia));
+    const std::string matrix = " (I_M = [[xx, -xy, -xz], [-xy, yy, -yz], [-xz, -yz, zz]] has eigenvalues " +
+                               format_vector(values);
+    // MassProperties also refuses a positive but numerically singular I_M (I_M^-1 is then noise).
+    const bool positive = values(0) > 0;
     r.problem_at(inertia_location(r), "vehicle.inertia",
-                 std::string(describe(body.status)) +
-                     " (I_M = [[xx, -xy, -xz], [-xy, yy, -yz], [-xz, -yz, zz]] has eigenvalues " +
-                     format_vector(values) + "; all must be > 0)");
+                 positive ? "inertia matrix is too ill-conditioned" + matrix +
+                                "; the smallest must exceed 16 epsilon = 3.6e-15 times the largest)"
+                          : std::string(describe(body.status)) + matrix + "; all must be > 0)");
     return;
   }
   v.body = body.value;
@@ -694,6 +783,13 @@ void validate_gust(Reader& r, Scenario& s, bool trim_ok) {
   }
 }
 
+/// Three significant digits, for a count that is only quoted ("1e+300 noise holds").
+std::string approximately(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g", x);
+  return buffer;
+}
+
 void validate_simulation(Reader& r, Scenario& s) {
   SimulationSpec& sim = s.simulation;
   sim.duration = r.number("simulation.duration");
@@ -708,6 +804,25 @@ void validate_simulation(Reader& r, Scenario& s) {
   if (sim.duration && sim.output_step && *sim.output_step > *sim.duration)
     r.problem("simulation.output_step", "must not exceed simulation.duration = " + format_number(*sim.duration) +
                                             " (got " + format_number(*sim.output_step) + ")");
+
+  // Bound the time grids: past 2^53 points their indices are not exact (and count_to loops), and
+  // long before that the run could not finish or hold its CSV. Defaults as `run` applies them.
+  if (!sim.duration) return;
+  constexpr double kMaxPoints = 1e9;
+  const auto check_grid = [&](const char* step_key, std::optional<double> step, double fallback, const char* what) {
+    if (r.present(step_key) && !step) return;  // already reported
+    const double dt = step.value_or(fallback);
+    const double points = *sim.duration / dt;
+    if (!(points > kMaxPoints)) return;
+    // Blame the less usual of the two values (typical: 60 s, 0.01 s).
+    const bool step_to_blame = step && 0.01 / dt > *sim.duration / 60;
+    r.problem(step_to_blame ? step_key : "simulation.duration",
+              "simulation.duration / " + std::string(step_key) + " = " + format_number(*sim.duration) + " s / " +
+                  format_number(dt) + " s is " + approximately(points) + " " + what + "; at most " +
+                  format_number(kMaxPoints) + " are supported");
+  };
+  check_grid("simulation.output_step", sim.output_step, std::min(0.01, *sim.duration), "output rows");
+  if (s.gust.model != GustModel::none) check_grid("gust.sample_time", s.gust.sample_time, 0.01, "noise holds");
 }
 
 void validate_sweep(Reader& r, Scenario& s) {
@@ -722,10 +837,11 @@ void validate_sweep(Reader& r, Scenario& s) {
   } else if (const auto p = r.string("sweep.parameter")) {
     swept = find_key(*p);
     if (swept == nullptr) {
-      r.problem("sweep.parameter", "expected the path of a scalar scenario key (got unknown key \"" + *p + "\"; " +
+      r.problem("sweep.parameter", "expected the path of a scalar scenario key (got unknown key \"" + clipped(*p) + "\"; " +
                                        unknown_key_hint(*p, true, true) + ")");
     } else if (!swept->sweepable) {
-      r.problem("sweep.parameter", "expected the path of a scalar key that can be swept (got \"" + *p + "\")");
+      r.problem("sweep.parameter", "expected the path of a scalar key that can be swept (got \"" + *p +
+                                       "\", which is " + describe_expected(*swept) + ")");
       swept = nullptr;
     } else {
       sweep.parameter = *p;
@@ -735,8 +851,14 @@ void validate_sweep(Reader& r, Scenario& s) {
     ok = false;
   }
 
+  const toml::node* values = r.node("sweep.values");
+  const toml::array* value_array = values != nullptr ? values->as_array() : nullptr;
   if (!r.present("sweep.values")) {
     r.missing("sweep.values", "a non-empty array of values for the key sweep.parameter names");
+    ok = false;
+  } else if (values != nullptr && (value_array == nullptr || value_array->empty())) {
+    // Checked even when sweep.parameter is wrong: it is a problem of its own.
+    r.problem("sweep.values", mismatch(*find_key("sweep.values"), *values));
     ok = false;
   } else if (swept != nullptr) {
     const KeySpec& spec = *swept;
@@ -781,6 +903,33 @@ void validate_sweep(Reader& r, Scenario& s) {
   if (ok) s.sweep = std::move(sweep);
 }
 
+// ---- the normalized problem ------------------------------------------------------------------
+
+/// Empty when every scale of the normalization (Sec. VII.B) and the normalized vehicle and trim are
+/// finite, non-zero doubles; else the input key most likely to blame (the one furthest from 1 in
+/// magnitude). Without this, m_s = 1e-308 passes every range check and then trips the core's
+/// asserts (r_g overflows), and m_s = 1e308 makes the physical gains infinite.
+std::string unrepresentable_scale(const Scenario& s, const Normalizationd& n) {
+  const auto usable = [](double x) { return std::isfinite(x) && std::abs(x) >= std::numeric_limits<double>::min(); };
+  bool ok = true;
+  for (const double x : {n.length(), n.time(), n.rate(), n.force(), n.moment(), n.inertia(), n.gain_sigma(),
+                         n.gain_omega(), n.gain_omega_eps(), n.gain_eta()})
+    ok = ok && usable(x);
+  if (ok) {
+    const MassPropertiesd& body = s.vehicle.body;
+    const Trim<double> trim = n.normalize(s.trim.trim);
+    ok = MassPropertiesd::create(body.mass() / n.mass(), Matrix3<double>(body.inertia() / n.inertia())).ok() &&
+         trim.velocity.allFinite() && trim.body_rate.allFinite();
+  }
+  if (ok) return {};
+  const double mass = std::abs(std::log10(s.vehicle.mass));
+  const double inertia = std::abs(std::log10(s.vehicle.body.inertia_norm()));
+  const double speed = std::abs(std::log10(s.trim.reference_speed));
+  if (speed >= mass && speed >= inertia)
+    return s.trim.reference_speed_given ? "trim.reference_speed" : "trim.velocity";
+  return mass >= inertia ? "vehicle.mass" : "vehicle.inertia";
+}
+
 // ---- --set ---------------------------------------------------------------------------------
 
 /// Parses each override as the TOML document "v = VALUE" and records it under its key.
@@ -803,16 +952,16 @@ void add_overrides(const std::vector<Override>& overrides, std::vector<toml::tab
     try {
       toml::table parsed = toml::parse(std::string_view(document), std::string_view(at.file));
       if (parsed.size() != 1 || parsed.get("v") == nullptr) {
-        diagnostics.add(at, o.key, "expected a single TOML value (got '" + o.value + "')");
+        diagnostics.add(at, o.key, "expected a single TOML value (got '" + clipped(o.value) + "')");
         continue;
       }
       documents.push_back(std::move(parsed));
       layer.leaves[o.key] = Entry{documents.back().get("v"), at, at};
     } catch (const toml::parse_error& e) {
-      std::string message = "'" + o.value + "' is not a TOML value (" + std::string(e.description()) + ")";
+      std::string message = "'" + clipped(o.value) + "' is not a TOML value (" + std::string(e.description()) + ")";
       if ((spec->kind == ValueKind::string || spec->kind == ValueKind::string_array) && !o.value.empty() &&
           o.value.front() != '"' && o.value.front() != '\'' && o.value.front() != '[')
-        message += "; TOML strings need quotes, e.g. --set '" + o.key + "=\"" + o.value + "\"'";
+        message += "; TOML strings need quotes, e.g. --set '" + o.key + "=\"" + clipped(o.value) + "\"'";
       diagnostics.add(at, o.key, message);
     }
   }
@@ -855,7 +1004,8 @@ Scenario load_scenario_text(std::string_view text, const std::string& display_pa
       const fs::path resolved =
           relative.is_absolute() ? relative : (fs::path(display_path).parent_path() / relative).lexically_normal();
       vehicle_file = resolved.string();
-      const std::string context = file->value_at.str() + ": vehicle.file: ";
+      // "FILE:L:C: vehicle.file: ", or "--set vehicle.file: " (that location names the key already).
+      const std::string context = file->value_at.str() + (file->value_at.line == 0 ? ": " : ": vehicle.file: ");
       const std::string vehicle_text = read_text_file(resolved, "vehicle file", context);
       vehicle_document = parse_toml(vehicle_text, vehicle_file);
       flatten(vehicle_document, "", true, vehicle_layer, diagnostics);
@@ -866,6 +1016,7 @@ Scenario load_scenario_text(std::string_view text, const std::string& display_pa
   Layer merged = vehicle_layer;
   for (const auto& [key, entry] : scenario_layer.leaves) merged.leaves[key] = entry;
   for (const auto& [key, entry] : override_layer.leaves) merged.leaves[key] = entry;
+  merged.invalid.insert(scenario_layer.invalid.begin(), scenario_layer.invalid.end());
   for (const auto& [key, at] : scenario_layer.tables) {
     // A missing vehicle key is reported in the vehicle file's [vehicle], where it belongs.
     if (key == "vehicle" && merged.tables.count(key) != 0) continue;
@@ -890,6 +1041,12 @@ Scenario load_scenario_text(std::string_view text, const std::string& display_pa
     const auto normalization = Normalizationd::create(s.vehicle.body, s.trim.reference_speed);
     if (!normalization.ok()) {
       reader.problem("trim.reference_speed", describe(normalization.status));
+    } else if (const std::string key = unrepresentable_scale(s, normalization.value); !key.empty()) {
+      reader.problem(key, "the scales of Sec. VII.B overflow or underflow double precision (m_s = " +
+                              format_number(s.vehicle.mass) + ", ||I_M|| = " +
+                              format_number(s.vehicle.body.inertia_norm()) + ", U0 = " +
+                              format_number(s.trim.reference_speed) +
+                              "): give the vehicle and trim in units where they are moderate numbers");
     } else {
       s.normalization = normalization.value;
     }

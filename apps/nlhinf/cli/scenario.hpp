@@ -5,7 +5,8 @@
 /// Loading collects every problem it finds — unknown keys (with the nearest valid key), wrong
 /// types, out-of-range values, missing keys, inconsistent combinations — and throws one
 /// ScenarioError (exit 3) that lists them all, each as "FILE:LINE:COL: KEY: what was expected
-/// (got ...)". Unreadable files throw Error(ExitCode::file_io) (exit 6).
+/// (got ...)". Unreadable files — missing, folders, dangling links, or over 16 MiB (a scenario is
+/// a few kB) — throw Error(ExitCode::file_io) (exit 6). The format: docs/scenario-format.md.
 ///
 /// Semantics fixed here (the CLI's reading of the contract):
 /// - `schema = 1` is required; `units` is "imperial" (default) or "si" — both are consistent unit
@@ -32,6 +33,10 @@
 ///   moving trim (|Σ0| > 0; ERRATA 13: use "gauss_markov" at hover), "gauss_markov" needs
 ///   force_intensity, moment_intensity (each ≥ 0) and correlation_time; [sweep] needs `parameter`
 ///   (a scalar key path) and a non-empty `values` array whose entries are valid for that key.
+///   duration / output_step (output rows) and, with a gust, duration / sample_time (holds) are at
+///   most 1e9, so the time grids stay exact and a run can end.
+/// - The scales of the normalization (Sec. VII.B) must be finite, non-zero doubles (m_s = 1e-308
+///   is refused, naming the key furthest from 1 in magnitude).
 /// - `--set KEY=VALUE` replaces one scalar or array key with VALUE in TOML value syntax before
 ///   validation; its problems are reported as "--set KEY".
 
@@ -58,7 +63,7 @@ enum class Mode { velocity_body_rate, velocity_attitude, hover, hover_velocity_o
 enum class DesignMethod { given, bounds, min_energy, max_convergence };
 enum class GainUnits { normalized, physical };
 enum class GustModel { none, dryden, gauss_markov };
-enum class IntegrationMethod { adams, bdf, rk4_hold };
+enum class IntegrationMethod { adams, bdf, rk4_hold, exponential_rk4 };
 
 /// The scenario-file spelling of each enumerator ("velocity_body_rate", "given", ...).
 [[nodiscard]] std::string_view name_of(Units u) noexcept;

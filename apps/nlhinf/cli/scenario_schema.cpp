@@ -73,7 +73,7 @@ std::vector<KeySpec> make_keys() {
     {"simulation.output_step", K::number, R::positive, {}, true, false},
     {"simulation.rtol", K::number, R::positive, {}, true, false},
     {"simulation.atol", K::number, R::positive, {}, true, false},
-    {"simulation.method", K::string, R::any, {"adams", "bdf", "rk4_hold"}, true, false},
+    {"simulation.method", K::string, R::any, {"adams", "bdf", "rk4_hold", "exponential_rk4"}, true, false},
     {"simulation.substeps", K::integer, R::at_least_one, {}, true, false},
     {"simulation.max_step", K::number, R::positive, {}, true, false},
     {"simulation.max_steps", K::integer, R::at_least_one, {}, true, false},
@@ -171,25 +171,52 @@ bool is_choice(const KeySpec& spec, std::string_view s) {
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
   // Optimal string alignment (restricted Damerau-Levenshtein): "rho_sgima" is 1 from "rho_sigma".
+  // Three rolling rows, so a pathological key (a megabyte of text) costs O(|a|·|b|) time but only
+  // O(|b|) memory; callers bound the time by skipping names far longer than any key.
   const std::size_t n = a.size(), m = b.size();
-  std::vector<std::vector<std::size_t>> d(n + 1, std::vector<std::size_t>(m + 1));
-  for (std::size_t i = 0; i <= n; ++i) d[i][0] = i;
-  for (std::size_t j = 0; j <= m; ++j) d[0][j] = j;
+  std::vector<std::size_t> two_back(m + 1), previous(m + 1), current(m + 1);
+  for (std::size_t j = 0; j <= m; ++j) previous[j] = j;
   for (std::size_t i = 1; i <= n; ++i) {
+    current[0] = i;
     for (std::size_t j = 1; j <= m; ++j) {
       const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      current[j] = std::min({previous[j] + 1, current[j - 1] + 1, previous[j - 1] + cost});
       if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+        current[j] = std::min(current[j], two_back[j - 2] + 1);
     }
+    std::swap(two_back, previous);
+    std::swap(previous, current);
   }
-  return d[n][m];
+  return previous[m];
 }
 
 std::string unknown_key_hint(std::string_view path, bool leaves_only, bool full_paths) {
   const std::string_view parent = parent_of(path);
   const std::string_view leaf = leaf_of(path);
   const auto eligible = [&](const KeySpec& k) { return !leaves_only || k.kind != ValueKind::table; };
+  const auto table_keys = [&]() -> std::string {
+    std::string list;
+    for (const KeySpec& k : scenario_keys()) {
+      if (!eligible(k) || parent_of(k.path) != parent) continue;
+      if (!list.empty()) list += ", ";
+      list += leaf_of(k.path);
+    }
+    if (list.empty())
+      return !parent.empty() && find_key(parent) == nullptr ? "no table of the scenario has that name"
+                                                           : "this table takes no keys";
+    return parent.empty() ? "valid top-level keys: " + list : "valid keys of [" + std::string(parent) + "]: " + list;
+  };
+  // The distance is at least the length difference and no key path is longer than kLongestKey, so
+  // a longer name cannot be within tolerance: skip the quadratic search (a 1 MB key took minutes).
+  constexpr std::size_t kLongestKey = 64;
+  if (path.size() > kLongestKey) return table_keys();
+
+  // yx, zx, zy: the lower triangle of I_M, which is the upper one (edit distance alone says "xx").
+  if (parent == "vehicle.inertia" && leaf.size() == 2 && leaf[0] > leaf[1] && leaf[1] >= 'x' && leaf[0] <= 'z') {
+    const std::string mirrored{leaf[1], leaf[0]};
+    return "did you mean '" + (full_paths ? std::string(parent) + "." + mirrored : mirrored) +
+           "'? I_M is symmetric: each product of inertia is given once, as xy, xz or yz";
+  }
 
   // 1. The nearest key of the same table.
   const KeySpec* best = nullptr;
@@ -220,15 +247,7 @@ std::string unknown_key_hint(std::string_view path, bool leaves_only, bool full_
     return "did you mean '" + std::string(best->path) + "'?";
 
   // 3. Nothing close: list what the table takes.
-  std::string list;
-  for (const KeySpec& k : scenario_keys()) {
-    if (!eligible(k) || parent_of(k.path) != parent) continue;
-    if (!list.empty()) list += ", ";
-    list += leaf_of(k.path);
-  }
-  if (list.empty()) return "this table takes no keys";
-  return parent.empty() ? "valid top-level keys: " + list
-                        : "valid keys of [" + std::string(parent) + "]: " + list;
+  return table_keys();
 }
 
 }  // namespace nlhinf::cli
