@@ -281,6 +281,13 @@ class NoGust {
 
 // ---- the closed loop -------------------------------------------------------------------------
 
+/// h1 at one instant, physical and normalized (what metrics need, without a whole LoopSample).
+template <class Scalar>
+struct PerformanceSample {
+  Scalar h1{};      ///< h1 (physical)
+  Scalar h1_bar{};  ///< h̄1 (normalized)
+};
+
 /// What the loop looks like at one instant: everything the `run` CSV prints, plus the normalized
 /// values the metrics and the dissipation inequality need.
 template <class Scalar>
@@ -436,6 +443,14 @@ class ClosedLoop {
     dx(quadrature_index + 2) = (h1_bar_squared + rho_u_squared_ * u_bar_squared) * inverse_time_;  // z̄ᵀz̄
     dx(quadrature_index + 3) = d_bar_squared * inverse_time_;                                   // d̄ᵀd̄
     return dx;
+  }
+
+  /// h1 and h̄1 at x (as sample() gives them).
+  [[nodiscard]] PerformanceSample<Scalar> performance(const State& x) const noexcept {
+    using std::sqrt;
+    const PerformanceParts<Scalar> h =
+        law_.performance(x.template segment<3>(sigma_index), x.template segment<3>(omega_index), attitude(x));
+    return {sqrt(h.kinetic + h.attitude), sqrt(h.kinetic * inverse_energy_ + h.attitude)};
   }
 
   /// The loop at state x: u, d, gust velocities, h1, h̄1, E, Ē and the integrals.

@@ -50,6 +50,7 @@ struct ExponentialBlock {
   using Square = Matrix<Scalar, N, N>;
   Square e = Square::Zero(), e_half = Square::Zero(), q = Square::Zero();
   Square f1 = Square::Zero(), f2 = Square::Zero(), f3 = Square::Zero();
+  Square h_phi1 = Square::Zero();  ///< h φ1(M) = f1 + 4 f2 + f3: the weight of a constant N
 
   /// The coefficients of L for step h (see the file comment); NaN when L h is not finite.
   ///
@@ -105,6 +106,7 @@ struct ExponentialBlock {
       c.f1 = h * (p1 - Scalar(3) * p2 + Scalar(4) * p3);
       c.f2 = h * (p2 - Scalar(2) * p3);
       c.f3 = h * (Scalar(4) * p3 - p2);
+      c.h_phi1 = h * p1;
     } else {
       (void)l;
       (void)h;
@@ -115,7 +117,7 @@ struct ExponentialBlock {
   [[nodiscard]] bool finite() const noexcept {
     if constexpr (N > 0) {
       return nlhinf::detail::all_finite(e) && nlhinf::detail::all_finite(e_half) && nlhinf::detail::all_finite(q) && nlhinf::detail::all_finite(f1) &&
-             nlhinf::detail::all_finite(f2) && nlhinf::detail::all_finite(f3);
+             nlhinf::detail::all_finite(f2) && nlhinf::detail::all_finite(f3) && nlhinf::detail::all_finite(h_phi1);
     } else {
       return true;
     }
@@ -162,6 +164,10 @@ class ExponentialRk4 {
       r.l_.col(j) = column.template head<linear_size>();
     }
     if (!nlhinf::detail::all_finite(r.l_)) return {Status::non_finite_input, r};
+    // step() relies on the gust filters not seeing the vehicle (ClosedLoop's gust models).
+    if constexpr (Loop::gust_size > 0 && Loop::gust_index > 0)
+      if (!r.l_.template bottomLeftCorner<Loop::gust_size, Loop::gust_index>().isZero(Scalar(0)))
+        return {Status::non_finite_input, r};
     r.main_ = r.coefficients(h);
     if (!r.main_.block.finite()) return {Status::non_finite_input, r};
     return {Status::ok, r};
@@ -186,31 +192,131 @@ class ExponentialRk4 {
   /// One step of the main step size.
   [[nodiscard]] State step(const State& x, const Noise& n) const noexcept { return step(x, n, main_); }
 
-  /// One step of c.h (Cox & Matthews 2002, Eqs. 26–29; see the file comment).
+  /// One step of c.h (Cox & Matthews 2002, Eqs. 26–29; see the file comment), evaluated by blocks.
+  /// The gust filters are linear in their own state and do not see the vehicle (create() checks
+  /// that L has no gust-row, vehicle-column entries), so their part of N is the same constant
+  /// G = B n at every stage: their rows come out as the exact held-input response, and the vehicle
+  /// rows need only [X_vv X_vg] of each coefficient X, with X_vg G formed once.
   [[nodiscard]] State step(const State& x, const Noise& n, const Coefficients& c) const noexcept {
     const Scalar h = c.h;
     const Block& k = c.block;
+    const Scalar half = h / Scalar(2);
     const State d = x - reference_;
-    const State nx = remainder(x, n);
-    const State e2d = apply(k.e_half, Scalar(1), d);
-    const State a = reference_ + e2d + apply(k.q, h / Scalar(2), nx);
-    const State na = remainder(a, n);
-    const State b = reference_ + e2d + apply(k.q, h / Scalar(2), na);
-    const State nb = remainder(b, n);
-    const State cs = reference_ + apply(k.e_half, Scalar(1), State(a - reference_)) +
-                     apply(k.q, h / Scalar(2), State(Scalar(2) * nb - nx));
-    const State nc = remainder(cs, n);
-    // The weights for L = 0 (the quadratures): f1 = f3 = h/6, 2 f2 = h/3, as classical RK4.
-    return reference_ + apply(k.e, Scalar(1), d) + apply(k.f1, h / Scalar(6), nx) +
-           apply(k.f2, h / Scalar(6), State(Scalar(2) * (na + nb))) + apply(k.f3, h / Scalar(6), nc);
+    const VehicleVector dv = d.template head<vehicle_size>();
+    const GustVector dg = gust_part(d);
+    const VehicleVector ref_v = reference_.template head<vehicle_size>();
+
+    const State nx = vehicle_remainder(x, n);
+    const GustVector g = gust_remainder(nx, dg);  // B n
+    const VehicleVector q_g = vehicle_gust(k.q, g), phi1_g = vehicle_gust(k.h_phi1, g);
+    const VehicleVector e2d = vehicle_rows(k.e_half, dv, dg);
+    const VehicleVector ed = vehicle_rows(k.e, dv, dg);
+
+    // Gust rows: exact at h/2 (stages a, b) and at h (stage c and the result).
+    GustVector a_g = GustVector::Zero(), end_g = GustVector::Zero();
+    if constexpr (gust_size > 0) {
+      a_g = gust_block(k.e_half).lazyProduct(dg) + gust_block(k.q).lazyProduct(g);
+      end_g = gust_block(k.e).lazyProduct(dg) + gust_block(k.h_phi1).lazyProduct(g);
+    }
+
+    State a = x;
+    a.template head<vehicle_size>() = ref_v + e2d + vehicle_block(k.q).lazyProduct(vehicle_part(nx)) + q_g;
+    set_gust(a, a_g);
+    a.template tail<quadrature_size>() += half * nx.template tail<quadrature_size>();
+    const State na = vehicle_remainder(a, n);
+
+    State b = x;
+    b.template head<vehicle_size>() = ref_v + e2d + vehicle_block(k.q).lazyProduct(vehicle_part(na)) + q_g;
+    set_gust(b, a_g);
+    b.template tail<quadrature_size>() += half * na.template tail<quadrature_size>();
+    const State nb = vehicle_remainder(b, n);
+
+    State cs = a;
+    const VehicleVector av = a.template head<vehicle_size>() - ref_v;
+    cs.template head<vehicle_size>() = ref_v + vehicle_rows(k.e_half, av, GustVector(a_g - gust_part(reference_))) +
+                                       vehicle_block(k.q).lazyProduct(VehicleVector(Scalar(2) * vehicle_part(nb) - vehicle_part(nx))) +
+                                       q_g;
+    set_gust(cs, end_g);
+    cs.template tail<quadrature_size>() +=
+        half * (Scalar(2) * nb.template tail<quadrature_size>() - nx.template tail<quadrature_size>());
+    const State nc = vehicle_remainder(cs, n);
+
+    State out;
+    out.template head<vehicle_size>() =
+        ref_v + ed + vehicle_block(k.f1).lazyProduct(vehicle_part(nx)) +
+        vehicle_block(k.f2).lazyProduct(VehicleVector(Scalar(2) * (vehicle_part(na) + vehicle_part(nb)))) +
+        vehicle_block(k.f3).lazyProduct(vehicle_part(nc)) + phi1_g;
+    set_gust(out, end_g);
+    // The weights for L = 0 (the quadratures): h/6 (1, 2, 2, 1), classical RK4.
+    out.template tail<quadrature_size>() =
+        x.template tail<quadrature_size>() +
+        (h / Scalar(6)) * (nx.template tail<quadrature_size>() +
+                           Scalar(2) * (na.template tail<quadrature_size>() + nb.template tail<quadrature_size>()) +
+                           nc.template tail<quadrature_size>());
+    return out;
   }
 
  private:
-  /// [B v_linear; s v_quadratures]: the block matrix B, and s, the same coefficient for L = 0.
-  [[nodiscard]] static State apply(const Jacobian& b, Scalar s, const State& v) noexcept {
-    State r = s * v;
-    r.template head<linear_size>() = b.lazyProduct(v.template head<linear_size>());
+  static constexpr int vehicle_size = Loop::gust_index;
+  static constexpr int gust_size = Loop::gust_size;
+  static constexpr int quadrature_size = Loop::size - linear_size;
+  using VehicleVector = Vector<Scalar, vehicle_size>;
+  using GustVector = Vector<Scalar, gust_size>;
+
+  /// N(x, n) with only the vehicle rows corrected by L (the gust rows of N are G, formed once by
+  /// gust_remainder; the quadrature rows are f's).
+  [[nodiscard]] State vehicle_remainder(const State& x, const Noise& n) const noexcept {
+    State r = loop_.derivative(x, n);
+    r.template head<vehicle_size>() -=
+        l_.template topRows<vehicle_size>().lazyProduct((x - reference_).template head<linear_size>());
     return r;
+  }
+  [[nodiscard]] static VehicleVector vehicle_part(const State& v) noexcept { return v.template head<vehicle_size>(); }
+  [[nodiscard]] static GustVector gust_part(const State& v) noexcept {
+    if constexpr (gust_size > 0) {
+      return v.template segment<gust_size>(vehicle_size);
+    } else {
+      (void)v;
+      return GustVector();
+    }
+  }
+  static void set_gust(State& v, const GustVector& g) noexcept {
+    if constexpr (gust_size > 0) {
+      v.template segment<gust_size>(vehicle_size) = g;
+    } else {
+      (void)v;
+      (void)g;
+    }
+  }
+  /// G = f_g − L_gg d_g from a state's derivative rows (nx holds f's gust rows, uncorrected).
+  [[nodiscard]] GustVector gust_remainder(const State& f, const GustVector& dg) const noexcept {
+    if constexpr (gust_size > 0) {
+      return gust_part(f) - l_.template bottomRightCorner<gust_size, gust_size>().lazyProduct(dg);
+    } else {
+      (void)f;
+      (void)dg;
+      return GustVector();
+    }
+  }
+  [[nodiscard]] static auto vehicle_block(const Jacobian& m) noexcept {
+    return m.template topLeftCorner<vehicle_size, vehicle_size>();
+  }
+  [[nodiscard]] static auto gust_block(const Jacobian& m) noexcept {
+    return m.template bottomRightCorner<gust_size, gust_size>();
+  }
+  /// X_vg G.
+  [[nodiscard]] static VehicleVector vehicle_gust(const Jacobian& m, const GustVector& g) noexcept {
+    if constexpr (gust_size > 0) {
+      return m.template topRightCorner<vehicle_size, gust_size>().lazyProduct(g);
+    } else {
+      (void)m;
+      (void)g;
+      return VehicleVector::Zero();
+    }
+  }
+  /// X_vv v + X_vg g.
+  [[nodiscard]] static VehicleVector vehicle_rows(const Jacobian& m, const VehicleVector& v, const GustVector& g) noexcept {
+    return VehicleVector(vehicle_block(m).lazyProduct(v)) + vehicle_gust(m, g);
   }
 
   Loop loop_;

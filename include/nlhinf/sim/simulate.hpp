@@ -201,7 +201,7 @@ template <class Loop, class NoiseSource, class Sink>
             ++j;
           }
           if (st.steps >= budget) return fail(IntegrationStatus::too_many_steps, a);
-          const State next = advance(static_cast<const State&>(x), n, b - a);
+          const State next = advance(static_cast<const State&>(x), n, h);  // h, as rk4_hold: bitwise the same trajectory
           st.rhs_evaluations += 4;
           if (!nlhinf::detail::all_finite(next)) return fail(IntegrationStatus::non_finite_state, a);
           x = next;

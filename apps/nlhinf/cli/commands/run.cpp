@@ -65,6 +65,7 @@ Settings resolve(const Scenario& s) {
   if (sim.method) {
     o.method = *sim.method == IntegrationMethod::bdf      ? sim::Method::bdf
                : *sim.method == IntegrationMethod::rk4_hold ? sim::Method::rk4_hold
+               : *sim.method == IntegrationMethod::exponential_rk4 ? sim::Method::exponential_rk4
                                                             : sim::Method::adams;
   } else {
     o.method = s.gust.model == GustModel::none ? sim::Method::adams : kGustDefault;
@@ -180,11 +181,19 @@ Outcome integrate(const Loop& loop, const typename Loop::State& x0, const sim::S
   const auto start = Clock::now();
   State x = x0;
   const auto sink = [&](double t, const State& y) {
+    if (csv == nullptr) {  // metrics only (sweeps, the twin): h1 without the rest of a sample
+      const sim::PerformanceSample<double> p = loop.performance(y);
+      m.peak_h1 = std::max(m.peak_h1, p.h1);
+      m.peak_h1_bar = std::max(m.peak_h1_bar, p.h1_bar);
+      if constexpr (Loop::attitude_size > 0)
+        m.max_quaternion_drift = std::max(m.max_quaternion_drift, std::abs(Loop::attitude(y).norm() - 1));
+      return;
+    }
     const sim::LoopSample<double> s = loop.sample(y);
     m.peak_h1 = std::max(m.peak_h1, s.h1);
     m.peak_h1_bar = std::max(m.peak_h1_bar, s.h1_bar);
     if constexpr (Loop::attitude_size > 0) m.max_quaternion_drift = std::max(m.max_quaternion_drift, std::abs(s.attitude.norm() - 1));
-    if (csv != nullptr) {
+    {
       const auto row_start = Clock::now();
       csv->row(t, s, loop.trim(), Loop::LawType::has_lyapunov, Loop::GustType::has_gust_velocities);
       out.csv_seconds += seconds_since(row_start);
@@ -247,13 +256,17 @@ std::string method_name(sim::Method m) {
     case sim::Method::adams: return "adams";
     case sim::Method::bdf: return "bdf";
     case sim::Method::rk4_hold: return "rk4_hold";
+    case sim::Method::exponential_rk4: return "exponential_rk4";
   }
   return "?";
 }
 
 std::string integrator_text(const sim::SimulationOptions& o, bool substeps_given) {
   std::string text = method_name(o.method);
-  if (o.method == sim::Method::rk4_hold) {
+  if (o.method == sim::Method::exponential_rk4) {
+    text += ", " + std::to_string(o.substeps) + (o.substeps == 1 ? " step per " : " steps per ") +
+            format_number(o.hold > 0 ? o.hold : o.output_step) + " s hold (ETDRK4 on the trim linearization)";
+  } else if (o.method == sim::Method::rk4_hold) {
     text += ", " + std::to_string(o.substeps) + " substeps per " + format_number(o.hold > 0 ? o.hold : o.output_step) +
             " s hold" + (substeps_given ? "" : " (chosen from the loop's stiffness)");
   } else {
@@ -290,7 +303,30 @@ void run_loop(Context& c, const Loop& loop, MakeNoise make_noise) {
               " s, units: " + std::string(name_of(s.units)));
   csv.header();
 
-  Outcome closed = integrate(loop, x0, options, make_noise(), c.csv ? &csv : nullptr);
+  // The twin sees the same gusts: the closed loop's noise samples are recorded (up to 2^22 holds,
+  // 128 MiB for Dryden) and replayed, instead of drawn again; beyond, the twin draws its own copy
+  // of the same stream. One callable for both runs, so simulate() is instantiated once per loop.
+  using Noise = typename Loop::Noise;
+  constexpr std::size_t kTapeLimit = std::size_t(1) << 22;
+  std::vector<Noise> tape;
+  bool taped = c.twin, replaying = false;
+  std::size_t next = 0;
+  auto source = make_noise();
+  auto fresh = make_noise();
+  const auto noise = [&]() -> Noise {
+    if (replaying) return taped && next < tape.size() ? tape[next++] : fresh();
+    const Noise n = source();
+    if (taped) {
+      if (tape.size() < kTapeLimit) {
+        tape.push_back(n);
+      } else {
+        taped = false;
+        std::vector<Noise>().swap(tape);
+      }
+    }
+    return n;
+  };
+  Outcome closed = integrate(loop, x0, options, noise, c.csv ? &csv : nullptr);
   if (!closed.report.ok()) integrator_failed(s, closed.report, options.duration, "");
   result.metrics = closed.metrics;
   result.statistics = closed.statistics;
@@ -306,7 +342,8 @@ void run_loop(Context& c, const Loop& loop, MakeNoise make_noise) {
     if (options.method == sim::Method::rk4_hold && !c.settings.substeps_given)
       twin_options.substeps = auto_substeps(open, x0, options.hold > 0 ? options.hold : options.output_step);
     result.twin_integrator = integrator_text(twin_options, c.settings.substeps_given);
-    Outcome twin = integrate(open, x0, twin_options, make_noise(), nullptr);
+    replaying = true;
+    Outcome twin = integrate(open, x0, twin_options, noise, nullptr);
     if (!twin.report.ok()) integrator_failed(s, twin.report, options.duration, " in the open-loop twin (u = 0)");
     result.open_loop = twin.metrics;
     result.open_loop_statistics = twin.statistics;
