@@ -409,7 +409,17 @@ class ClosedLoop {
   }
 
   /// ẋ = f(x, n), the gust noise n held.
-  [[nodiscard]] State derivative(const State& x, const Noise& n) const noexcept {
+  [[nodiscard]] State derivative(const State& x, const Noise& n) const noexcept { return derivative_rows<true>(x, n); }
+
+  /// ẋ without the gust filter's rows (left zero): for exponential_rk4, whose stages need the
+  /// gust rows only once per step (they are B n, the same at every stage).
+  [[nodiscard]] State derivative_without_gust_rows(const State& x, const Noise& n) const noexcept {
+    return derivative_rows<false>(x, n);
+  }
+
+  /// ẋ, with or without the gust filter's rows.
+  template <bool with_gust_rows>
+  [[nodiscard]] State derivative_rows(const State& x, const Noise& n) const noexcept {
     const Vector3<Scalar> sigma = x.template segment<3>(sigma_index);
     const Vector3<Scalar> omega = x.template segment<3>(omega_index);
     const Quaternion<Scalar> q = attitude(x);
@@ -431,7 +441,14 @@ class ClosedLoop {
         Vector3<Scalar>(ud.template tail<3>()) - detail::cross3(total_rate, angular_momentum) + trim_moment_;
     dx.template segment<3>(omega_index) = body_.inertia_inverse().lazyProduct(moment);
     if constexpr (Law::has_attitude) dx.template segment<4>(attitude_index) = quaternion_rate(q, total_rate);  // Eq. (34)
-    if constexpr (gust_size > 0) dx.template segment<gust_size>(gust_index) = gust_.derivative(xg, n);
+    if constexpr (gust_size > 0) {
+      if constexpr (with_gust_rows) {
+        dx.template segment<gust_size>(gust_index) = gust_.derivative(xg, n);
+      } else {
+        (void)n;
+        dx.template segment<gust_size>(gust_index).setZero();
+      }
+    }
     const PerformanceParts<Scalar> h = law_.performance(sigma, omega, q);
     const Scalar h1_bar_squared = h.kinetic * inverse_energy_ + h.attitude;
     const Scalar u_bar_squared = (u.template head<3>() * inverse_force_).squaredNorm() +

@@ -35,6 +35,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "nlhinf/core/attitude.hpp"
 #include "nlhinf/core/status.hpp"
@@ -206,8 +207,10 @@ class ExponentialRk4 {
     const GustVector dg = gust_part(d);
     const VehicleVector ref_v = reference_.template head<vehicle_size>();
 
-    const State nx = vehicle_remainder(x, n);
+    State nx = loop_.derivative(x, n);
     const GustVector g = gust_remainder(nx, dg);  // B n
+    nx.template head<vehicle_size>() -=
+        l_.template topRows<vehicle_size>().lazyProduct(d.template head<linear_size>());
     const VehicleVector q_g = vehicle_gust(k.q, g), phi1_g = vehicle_gust(k.h_phi1, g);
     const VehicleVector e2d = vehicle_rows(k.e_half, dv, dg);
     const VehicleVector ed = vehicle_rows(k.e, dv, dg);
@@ -266,10 +269,20 @@ class ExponentialRk4 {
   /// N(x, n) with only the vehicle rows corrected by L (the gust rows of N are G, formed once by
   /// gust_remainder; the quadrature rows are f's).
   [[nodiscard]] State vehicle_remainder(const State& x, const Noise& n) const noexcept {
-    State r = loop_.derivative(x, n);
+    State r = derivative_without_gust_rows(x, n);
     r.template head<vehicle_size>() -=
         l_.template topRows<vehicle_size>().lazyProduct((x - reference_).template head<linear_size>());
     return r;
+  }
+  /// f without the gust rows where the loop offers it (sim::ClosedLoop), else f.
+  template <class L = Loop>
+  [[nodiscard]] auto derivative_without_gust_rows(const State& x, const Noise& n) const noexcept
+      -> decltype(std::declval<const L&>().derivative_without_gust_rows(x, n)) {
+    return loop_.derivative_without_gust_rows(x, n);
+  }
+  template <class L = Loop, class... Ignored>
+  [[nodiscard]] State derivative_without_gust_rows(const State& x, const Noise& n, Ignored...) const noexcept {
+    return loop_.derivative(x, n);
   }
   [[nodiscard]] static VehicleVector vehicle_part(const State& v) noexcept { return v.template head<vehicle_size>(); }
   [[nodiscard]] static GustVector gust_part(const State& v) noexcept {
