@@ -95,7 +95,7 @@ TEST_CASE("exponential_rk4: one step per 0.01 s hold is stable on the stiff cert
   const Design d = f16_design();
   const auto loop = make_loop(d, mode1_law, f16_dryden(d, 1750));
   const auto x0 = zero_state(loop);
-  const auto etd = simulate(loop, x0, etd_options(1, 10, 0.01, 0.01));
+  const auto etd = simulate_exponential(loop, x0, etd_options(1, 10, 0.01, 0.01));
   REQUIRE(etd.report.ok());
   const auto rk4 = simulate(loop, x0, rk4_options(1, 10, 0.01, 0.01));
   // RK4's stability interval on the negative real axis is 2.785; h ρ = 0.01 × 1.2e3 = 12.
@@ -110,7 +110,7 @@ TEST_CASE("exponential_rk4 converges to CVODE (rtol 1e-10) at fourth order as th
   REQUIRE(reference.report.ok());
   double previous[3] = {0, 0, 0};
   for (const int k : {1, 2, 4}) {
-    const auto tr = simulate(loop, x0, etd_options(k, 2, 0.01, 0.01));
+    const auto tr = simulate_exponential(loop, x0, etd_options(k, 2, 0.01, 0.01));
     REQUIRE(tr.report.ok());
     const double error[3] = {block_error(tr, reference, 0, 3), block_error(tr, reference, 3, 3),
                              block_error(tr, reference, Mode1Dryden::quadrature_index, 4)};
@@ -136,7 +136,7 @@ TEST_CASE("exponential_rk4, one step per hold, 60-s F-16 Dryden run: sigma withi
   const auto x0 = zero_state(loop);
   const auto reference = simulate(loop, x0, cvode_options(sim::Method::adams, 60, 0.01, 0.01, 1e-10, 1e-15));
   REQUIRE(reference.report.ok());
-  const auto tr = simulate(loop, x0, etd_options(1, 60, 0.01, 0.01));
+  const auto tr = simulate_exponential(loop, x0, etd_options(1, 60, 0.01, 0.01));
   REQUIRE(tr.report.ok());
   const double sigma = block_error(tr, reference, 0, 3), omega = block_error(tr, reference, 3, 3);
   const double quadratures = block_error(tr, reference, Mode1Dryden::quadrature_index, 4);
@@ -162,7 +162,7 @@ TEST_CASE("exponential_rk4 in the attitude modes under disturbance from the trim
     using Loop = std::decay_t<decltype(loop)>;
     const auto x0 = zero_state(loop);
     const auto reference = simulate(loop, x0, cvode_options(sim::Method::adams, 20, 0.01, 0.01, 1e-10, 1e-15));
-    const auto tr = simulate(loop, x0, etd_options(1, 20, 0.01, 0.01));
+    const auto tr = simulate_exponential(loop, x0, etd_options(1, 20, 0.01, 0.01));
     REQUIRE(reference.report.ok());
     REQUIRE(tr.report.ok());
     const double sigma = block_error(tr, reference, 0, 3), omega = block_error(tr, reference, 3, 3),

@@ -182,7 +182,7 @@ struct NotANumber : BlowUp {
 template <class System>
 sim::SimulationReport run_system(const System& s, sim::SimulationOptions o) {
   typename System::State x(1.0);
-  return sim::simulate(s, x, o, [] { return typename System::Noise(); }, [](double, const typename System::State&) {});
+  return sim::simulate<false>(s, x, o, [] { return typename System::Noise(); }, [](double, const typename System::State&) {});
 }
 
 }  // namespace
@@ -196,7 +196,7 @@ TEST_CASE("Integrator failures come back as a status with the time reached and C
       o.cvode.max_steps = 10;
       auto x = zero_state(loop);
       HeldNoiseSource<DrydenFilterd> source(1, 0, loop.gust().filter());
-      const auto r = sim::simulate(loop, x, o, [&] { return source.next(); }, [](double, const Mode1Dryden::State&) {});
+      const auto r = sim::simulate<false>(loop, x, o, [&] { return source.next(); }, [](double, const Mode1Dryden::State&) {});
       INFO("time reached " << r.time << ", flag " << r.flag << ", message " << r.message);
       CHECK(r.status == sim::IntegrationStatus::too_many_steps);
       CHECK(r.time > 0);

@@ -121,8 +121,9 @@ struct Trajectory {
   sim::SimulationReport report;
 };
 
-/// Runs `loop` from x0 with gust noise from (seed, run 0) when the gust has noise.
-template <class Loop>
+/// Runs `loop` from x0 with gust noise from (seed, run 0) when the gust has noise. Without
+/// exponential_rk4 unless asked (`simulate_exponential`): its code is costly to compile.
+template <class Loop, bool with_exponential = false>
 Trajectory<Loop> simulate(const Loop& loop, const typename Loop::State& x0, const sim::SimulationOptions& o,
                           std::uint64_t seed = 1) {
   Trajectory<Loop> tr;
@@ -133,11 +134,18 @@ Trajectory<Loop> simulate(const Loop& loop, const typename Loop::State& x0, cons
   };
   if constexpr (Loop::gust_size > 0) {
     HeldNoiseSource<typename Loop::GustType::Filter> source(seed, 0, loop.gust().filter());
-    tr.report = sim::simulate(loop, x, o, [&] { return source.next(); }, sink);
+    tr.report = sim::simulate<with_exponential>(loop, x, o, [&] { return source.next(); }, sink);
   } else {
-    tr.report = sim::simulate(loop, x, o, [] { return typename Loop::Noise(); }, sink);
+    tr.report = sim::simulate<with_exponential>(loop, x, o, [] { return typename Loop::Noise(); }, sink);
   }
   return tr;
+}
+
+/// simulate() with the exponential_rk4 path compiled in.
+template <class Loop>
+Trajectory<Loop> simulate_exponential(const Loop& loop, const typename Loop::State& x0,
+                                      const sim::SimulationOptions& o, std::uint64_t seed = 1) {
+  return simulate<Loop, true>(loop, x0, o, seed);
 }
 
 /// max over the samples of |a_i − b_i| over the components [from, from + count), divided by the

@@ -64,50 +64,96 @@ struct ExponentialBlock {
   [[nodiscard]] static ExponentialBlock compute(const Square& l, Scalar h) noexcept {
     ExponentialBlock c;
     if constexpr (N > 0) {
-      const Square m = l * h;
-      if (!nlhinf::detail::all_finite(m)) {
-        c.e = c.e_half = c.q = c.f1 = c.f2 = c.f3 = Square::Constant(std::numeric_limits<Scalar>::quiet_NaN());
+      // Plain loops rather than Eigen products and expressions: this runs once per run, and the
+      // loops compile in a fraction of the time (this header is instantiated for every loop type).
+      using Array = Scalar[N][N];
+      struct Work {
+        Array y, p0, p1, p2, p3, t0, t1, t2, t3;
+      };
+      Work w;
+      const auto multiply = [](const Array& a, const Array& b, Array& out) noexcept {
+        for (int i = 0; i < N; ++i)
+          for (int j = 0; j < N; ++j) {
+            Scalar sum(0);
+            for (int k = 0; k < N; ++k) sum += a[i][k] * b[k][j];
+            out[i][j] = sum;
+          }
+      };
+      const auto store = [](const Array& a, Scalar scale, Square& out) noexcept {
+        for (int i = 0; i < N; ++i)
+          for (int j = 0; j < N; ++j) out(i, j) = scale * a[i][j];
+      };
+      Scalar norm(0);  // ‖hL‖₁
+      bool finite = true;
+      for (int j = 0; j < N; ++j) {
+        Scalar column(0);
+        for (int i = 0; i < N; ++i) {
+          const Scalar m = l(i, j) * h;
+          finite = finite && std::isfinite(static_cast<double>(m));
+          column += m < Scalar(0) ? -m : m;
+        }
+        norm = column > norm ? column : norm;
+      }
+      if (!finite) {
+        c.e = c.e_half = c.q = c.f1 = c.f2 = c.f3 = c.h_phi1 = Square::Constant(std::numeric_limits<Scalar>::quiet_NaN());
         return c;
       }
-      const Scalar norm = m.cwiseAbs().colwise().sum().maxCoeff();
       int s = 1;
       Scalar scale = Scalar(0.5);
       while (norm * scale > Scalar(1) && s < 2100) {
         scale *= Scalar(0.5);
         ++s;
       }
-      const Square y = m * scale;
-      const Square id = Square::Identity();
+      for (int i = 0; i < N; ++i)
+        for (int j = 0; j < N; ++j) w.y[i][j] = l(i, j) * h * scale;
       constexpr int degree = 18;
       // φ3(Y) = Σ_j Y^j/(j + 3)!, Horner: 1/3! (I + Y/4 (I + Y/5 (… (I + Y/(degree + 3))))).
-      Square p3 = id;
-      for (int j = degree; j >= 1; --j) {
-        const Square yp = y * p3;
-        p3 = id + yp / Scalar(j + 3);
+      for (int i = 0; i < N; ++i)
+        for (int j = 0; j < N; ++j) w.p3[i][j] = i == j ? Scalar(1) : Scalar(0);
+      for (int k = degree; k >= 1; --k) {
+        multiply(w.y, w.p3, w.t0);
+        for (int i = 0; i < N; ++i)
+          for (int j = 0; j < N; ++j) w.p3[i][j] = (i == j ? Scalar(1) : Scalar(0)) + w.t0[i][j] / Scalar(k + 3);
       }
-      p3 /= Scalar(6);
-      Square p2 = id / Scalar(2) + y * p3;
-      Square p1 = id + y * p2;
-      Square p0 = id + y * p1;
-      for (int i = 0; i < s; ++i) {
-        if (i + 1 == s) {
-          c.e_half = p0;
-          c.q = (h / Scalar(2)) * p1;
+      for (int i = 0; i < N; ++i)
+        for (int j = 0; j < N; ++j) w.p3[i][j] /= Scalar(6);
+      // φ_k(Y) = I/k! + Y φ_{k+1}(Y), k = 2, 1, 0.
+      multiply(w.y, w.p3, w.t0);
+      for (int i = 0; i < N; ++i)
+        for (int j = 0; j < N; ++j) w.p2[i][j] = (i == j ? Scalar(0.5) : Scalar(0)) + w.t0[i][j];
+      multiply(w.y, w.p2, w.t0);
+      for (int i = 0; i < N; ++i)
+        for (int j = 0; j < N; ++j) w.p1[i][j] = (i == j ? Scalar(1) : Scalar(0)) + w.t0[i][j];
+      multiply(w.y, w.p1, w.t0);
+      for (int i = 0; i < N; ++i)
+        for (int j = 0; j < N; ++j) w.p0[i][j] = (i == j ? Scalar(1) : Scalar(0)) + w.t0[i][j];
+      for (int step = 0; step < s; ++step) {
+        if (step + 1 == s) {  // the φ's at M/2
+          store(w.p0, Scalar(1), c.e_half);
+          store(w.p1, h / Scalar(2), c.q);
         }
-        const Square n3 = (p0 * p3 + p1 / Scalar(2) + p2 + p3) / Scalar(8);
-        const Square n2 = (p0 * p2 + p1 + p2) / Scalar(4);
-        const Square n1 = (p0 * p1 + p1) / Scalar(2);
-        const Square n0 = p0 * p0;
-        p0 = n0;
-        p1 = n1;
-        p2 = n2;
-        p3 = n3;
+        multiply(w.p0, w.p3, w.t3);
+        multiply(w.p0, w.p2, w.t2);
+        multiply(w.p0, w.p1, w.t1);
+        multiply(w.p0, w.p0, w.t0);
+        for (int i = 0; i < N; ++i)
+          for (int j = 0; j < N; ++j) {
+            const Scalar q1 = w.p1[i][j], q2 = w.p2[i][j], q3 = w.p3[i][j];
+            w.p3[i][j] = (w.t3[i][j] + q1 / Scalar(2) + q2 + q3) / Scalar(8);
+            w.p2[i][j] = (w.t2[i][j] + q1 + q2) / Scalar(4);
+            w.p1[i][j] = (w.t1[i][j] + q1) / Scalar(2);
+            w.p0[i][j] = w.t0[i][j];
+          }
       }
-      c.e = p0;
-      c.f1 = h * (p1 - Scalar(3) * p2 + Scalar(4) * p3);
-      c.f2 = h * (p2 - Scalar(2) * p3);
-      c.f3 = h * (Scalar(4) * p3 - p2);
-      c.h_phi1 = h * p1;
+      store(w.p0, Scalar(1), c.e);
+      for (int i = 0; i < N; ++i)
+        for (int j = 0; j < N; ++j) {
+          const Scalar q1 = w.p1[i][j], q2 = w.p2[i][j], q3 = w.p3[i][j];
+          c.f1(i, j) = h * (q1 - Scalar(3) * q2 + Scalar(4) * q3);
+          c.f2(i, j) = h * (q2 - Scalar(2) * q3);
+          c.f3(i, j) = h * (Scalar(4) * q3 - q2);
+          c.h_phi1(i, j) = h * q1;
+        }
     } else {
       (void)l;
       (void)h;

@@ -83,8 +83,8 @@ struct has_loop_layout<System, std::void_t<decltype(System::gust_index), decltyp
     : std::true_type {};
 
 /// exponential_rk4's integrator and coefficient types, or placeholders for other systems.
-template <class System, bool = has_loop_layout<System>::value>
-struct exponential_types {
+template <class System, bool enabled = has_loop_layout<System>::value>
+struct exponential_types {  // placeholders
   using integrator = int;
   using coefficients = int;
 };
@@ -109,7 +109,10 @@ struct exponential_types<System, true> {
 /// Integrates `loop` from x (in: x(0); out: x(T), or the last state reached on failure) under
 /// `options`. `noise()` returns the next held noise sample (called once per hold, in order);
 /// `sink(t, x)` receives x(t) at t = 0 and at every output time.
-template <class Loop, class NoiseSource, class Sink>
+///
+/// `with_exponential = false` leaves the exponential_rk4 path out (it is then refused with a status):
+/// callers that never use it save its compilation (several seconds per loop type).
+template <bool with_exponential = true, class Loop, class NoiseSource, class Sink>
 [[nodiscard]] SimulationReport simulate(const Loop& loop, typename Loop::State& x, const SimulationOptions& options,
                                         NoiseSource&& noise, Sink&& sink) {
   using State = typename Loop::State;
@@ -149,10 +152,11 @@ template <class Loop, class NoiseSource, class Sink>
     // The step: classical RK4, or ETDRK4 with its coefficients for the step size (the main one
     // hold/substeps, others cached: a shorter last hold, outputs inside holds).
     const bool exponential = options.method == Method::exponential_rk4;
-    constexpr bool layout = detail::has_loop_layout<Loop>::value;
-    using Exponential = typename detail::exponential_types<Loop>::integrator;
+    constexpr bool layout = with_exponential && detail::has_loop_layout<Loop>::value;
+    using Types = detail::exponential_types<Loop, layout>;
+    using Exponential = typename Types::integrator;
     Exponential etd{};
-    std::vector<typename detail::exponential_types<Loop>::coefficients> extra;
+    std::vector<typename Types::coefficients> extra;
     if (exponential) {
       if constexpr (layout) {
         const auto created = Exponential::create(loop, hold / substeps);
@@ -161,7 +165,8 @@ template <class Loop, class NoiseSource, class Sink>
                       "exponential_rk4: the linearization at the trim or its matrix exponentials are not finite");
         etd = created.value;
       } else {
-        return fail(IntegrationStatus::non_finite_state, 0.0, "exponential_rk4 needs a sim::ClosedLoop");
+        return fail(IntegrationStatus::non_finite_state, 0.0,
+                    "exponential_rk4 needs a sim::ClosedLoop and simulate<true> (the default)");
       }
     }
     const auto advance = [&](const State& y, const Noise& n, double h) -> State {
