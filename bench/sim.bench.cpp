@@ -118,6 +118,41 @@ void BM_F16DrydenRk4Hold(benchmark::State& state) {
 }
 BENCHMARK(BM_F16DrydenRk4Hold)->Arg(4)->Arg(8)->Arg(18)->Unit(benchmark::kMillisecond);
 
+/// exponential_rk4 with k steps per hold, the closed loop alone (no CSV, no twin); setup included.
+void BM_F16DrydenExponentialRk4(benchmark::State& state) {
+  const Loop loop = f16_loop();
+  sim::SimulationOptions o;
+  o.duration = 60;
+  o.output_step = 0.01;
+  o.hold = 0.01;
+  o.method = sim::Method::exponential_rk4;
+  o.substeps = int(state.range(0));
+  sim::SimulationReport r;
+  for (auto _ : state) {
+    HeldNoiseSource<DrydenFilterd> source(1, 0, loop.gust().filter());
+    auto x = loop.initial_state(Vector3<double>::Zero(), Vector3<double>::Zero(), identity_quaternion<double>());
+    r = sim::simulate(loop, x, o, [&] { return source.next(); }, [](double, const Loop::State& y) {
+      benchmark::DoNotOptimize(y.data());
+    });
+  }
+  state.counters["rhs_per_hold"] = double(r.statistics.rhs_evaluations) / double(r.statistics.holds);
+}
+BENCHMARK(BM_F16DrydenExponentialRk4)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+/// `nlhinf run f16_gust_L1750.toml --set simulation.method="exponential_rk4"` in memory (closed
+/// loop + CSV + twin, one ETDRK4 step per hold): the 20-ms budget at σ 1.7e-6, ω 5e-4 accuracy.
+void BM_F16DrydenRun60sExponential(benchmark::State& state) {
+  const cli::Scenario s = scenario({{"simulation.method", "\"exponential_rk4\""}});
+  cli::RunResult r;
+  for (auto _ : state) {
+    r = cli::compute_run(s, {}, state.range(0) != 0);
+    benchmark::DoNotOptimize(r.csv.data());
+  }
+  state.SetLabel(state.range(0) != 0 ? "with twin" : "without twin");
+  report(state, r);
+}
+BENCHMARK(BM_F16DrydenRun60sExponential)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+
 /// CVODE (Adams or BDF) at rtol 1e-8, atol 1e-10, restarted at every hold.
 void BM_F16DrydenCvode(benchmark::State& state) {
   const Loop loop = f16_loop();

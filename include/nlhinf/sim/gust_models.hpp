@@ -32,7 +32,13 @@ class DrydenGust {
   using Noise = typename Filter::Noise;
 
   DrydenGust() noexcept = default;
-  explicit DrydenGust(const Filter& filter) noexcept : filter_(filter) {}
+  explicit DrydenGust(const Filter& filter) noexcept : filter_(filter) {
+    // C is sparse (each gust velocity reads one or two filter states, q and r three): keep its
+    // non-zeros column by column, the order a dense product adds them in, so the sums are the same.
+    for (int j = 0; j < state_size; ++j)
+      for (int i = 0; i < 6; ++i)
+        if (filter.c()(i, j) != Scalar(0)) output_terms_[output_term_count_++] = {i, j, filter.c()(i, j)};
+  }
 
   [[nodiscard]] const Filter& filter() const noexcept { return filter_; }
 
@@ -59,13 +65,26 @@ class DrydenGust {
     d.template tail<3>() = detail::cross3(trim_momentum, d_omega) - detail::cross3(rate, gust_momentum);
     return d;
   }
-  /// [Δu, Δv, Δw, Δp, Δq, Δr] = C x_g (the filter's output()).
-  [[nodiscard]] Vector6<Scalar> gust_velocities(const State& xg) const noexcept { return filter_.c().lazyProduct(xg); }
+  /// [Δu, Δv, Δw, Δp, Δq, Δr] = C x_g (the filter's output(), over C's non-zeros only).
+  [[nodiscard]] Vector6<Scalar> gust_velocities(const State& xg) const noexcept {
+    Vector6<Scalar> g = Vector6<Scalar>::Zero();
+    for (int k = 0; k < output_term_count_; ++k) {
+      const OutputTerm& t = output_terms_[k];
+      g(t.row) += t.value * xg(t.column);
+    }
+    return g;
+  }
   /// π/Δt.
   [[nodiscard]] Scalar noise_variance() const noexcept { return filter_.noise_variance(); }
 
  private:
+  struct OutputTerm {
+    int row = 0, column = 0;
+    Scalar value{};
+  };
   Filter filter_;
+  OutputTerm output_terms_[6 * state_size] = {};
+  int output_term_count_ = 0;
 };
 
 /// Gauss–Markov processes that are the disturbance force and moment themselves.
