@@ -97,14 +97,15 @@ void BM_F16DrydenRun60sPrintedGains(benchmark::State& state) {
 }
 BENCHMARK(BM_F16DrydenRun60sPrintedGains)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 
-/// rk4_hold with k substeps per hold, the closed loop alone (no CSV, no twin).
-void BM_F16DrydenRk4Hold(benchmark::State& state) {
+/// A fixed-step method with k = state.range(0) steps per hold, the closed loop alone (no CSV, no
+/// twin; exponential_rk4's setup included).
+void fixed_step_run(benchmark::State& state, sim::Method method) {
   const Loop loop = f16_loop();
   sim::SimulationOptions o;
   o.duration = 60;
   o.output_step = 0.01;
   o.hold = 0.01;
-  o.method = sim::Method::rk4_hold;
+  o.method = method;
   o.substeps = int(state.range(0));
   sim::SimulationReport r;
   for (auto _ : state) {
@@ -116,27 +117,9 @@ void BM_F16DrydenRk4Hold(benchmark::State& state) {
   }
   state.counters["rhs_per_hold"] = double(r.statistics.rhs_evaluations) / double(r.statistics.holds);
 }
+void BM_F16DrydenRk4Hold(benchmark::State& state) { fixed_step_run(state, sim::Method::rk4_hold); }
 BENCHMARK(BM_F16DrydenRk4Hold)->Arg(4)->Arg(8)->Arg(18)->Unit(benchmark::kMillisecond);
-
-/// exponential_rk4 with k steps per hold, the closed loop alone (no CSV, no twin); setup included.
-void BM_F16DrydenExponentialRk4(benchmark::State& state) {
-  const Loop loop = f16_loop();
-  sim::SimulationOptions o;
-  o.duration = 60;
-  o.output_step = 0.01;
-  o.hold = 0.01;
-  o.method = sim::Method::exponential_rk4;
-  o.substeps = int(state.range(0));
-  sim::SimulationReport r;
-  for (auto _ : state) {
-    HeldNoiseSource<DrydenFilterd> source(1, 0, loop.gust().filter());
-    auto x = loop.initial_state(Vector3<double>::Zero(), Vector3<double>::Zero(), identity_quaternion<double>());
-    r = sim::simulate(loop, x, o, [&] { return source.next(); }, [](double, const Loop::State& y) {
-      benchmark::DoNotOptimize(y.data());
-    });
-  }
-  state.counters["rhs_per_hold"] = double(r.statistics.rhs_evaluations) / double(r.statistics.holds);
-}
+void BM_F16DrydenExponentialRk4(benchmark::State& state) { fixed_step_run(state, sim::Method::exponential_rk4); }
 BENCHMARK(BM_F16DrydenExponentialRk4)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 /// `nlhinf run f16_gust_L1750.toml --set simulation.method="exponential_rk4"` in memory (closed
