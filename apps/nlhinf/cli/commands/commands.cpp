@@ -11,12 +11,7 @@
 namespace nlhinf::cli {
 namespace {
 
-Scenario load(const CommandOptions& o) {
-  std::vector<Override> overrides;
-  overrides.reserve(o.sets.size());
-  for (const std::string& s : o.sets) overrides.push_back(parse_override(s));
-  return load_scenario(o.scenario, overrides);
-}
+Scenario load(const CommandOptions& o) { return load_scenario(o.scenario, parsed_overrides(o)); }
 
 void write_table(const CommandOptions& o, CsvTable table) {
   // Metadata first; the table arrives without comments.
@@ -27,6 +22,13 @@ void write_table(const CommandOptions& o, CsvTable table) {
 }
 
 }  // namespace
+
+std::vector<Override> parsed_overrides(const CommandOptions& options) {
+  std::vector<Override> overrides;
+  overrides.reserve(options.sets.size());
+  for (const std::string& s : options.sets) overrides.push_back(parse_override(s));
+  return overrides;
+}
 
 void run_check(const CommandOptions& options) {
   (void)load(options);

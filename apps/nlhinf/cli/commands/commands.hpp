@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "cli/scenario.hpp"
+
 namespace nlhinf::cli {
 
 /// What every subcommand takes.
@@ -16,6 +18,9 @@ struct CommandOptions {
   std::string output = "-";       ///< -o FILE; "-" or empty = standard output
   std::vector<std::string> sets;  ///< --set KEY=VALUE, in order
 };
+
+/// The --set texts of `options`, parsed (Error(usage) for one without '=').
+[[nodiscard]] std::vector<Override> parsed_overrides(const CommandOptions& options);
 
 /// `nlhinf check`: validate only; prints "ok" on standard output.
 void run_check(const CommandOptions& options);

@@ -140,6 +140,13 @@ struct PointOutcome {
 
 std::string optional_field(const std::optional<double>& x) { return format_optional(x); }
 
+/// A point without numbers: the value, seed and design already in `fields`, then empty metric
+/// fields and the status.
+void fail_point(std::vector<std::string>& fields, const char* status) {
+  fields.resize(sweep_columns().size());  // the swept key's column + every metric but status
+  fields.push_back(status);
+}
+
 /// Clears the progress line on destruction (also when the sweep throws).
 class ProgressLine {
  public:
@@ -303,8 +310,7 @@ SweepResult compute_sweep(const std::string& path, const std::vector<Override>& 
           const DesignOutcome& design = design_outcomes[design_slot.at(design_key(pt))];
           if (!design.row) {
             out.kind = PointOutcome::Kind::no_gains;
-            out.fields.resize(1 + sweep_columns().size() - 1);
-            out.fields.push_back("no_gains");
+            fail_point(out.fields, "no_gains");
             out.message = "point " + std::to_string(p + 1) + ": " + design.message;
             return;
           }
@@ -332,8 +338,7 @@ SweepResult compute_sweep(const std::string& path, const std::vector<Override>& 
         } catch (const Error& e) {
           if (e.code() != ExitCode::numerical_failure) throw;
           out.kind = PointOutcome::Kind::integrator_failure;
-          out.fields.resize(1 + sweep_columns().size() - 1);
-          out.fields.push_back("integrator_failure");
+          fail_point(out.fields, "integrator_failure");
           out.message = "point " + std::to_string(p + 1) + " (" + spec.parameter + " = " +
                         csv_value(spec.values[pt.value]) + ", seed " + format_number(pt.seed) + ", design " +
                         std::string(name_of(designs[pt.design])) + "): " + (e.lines().empty() ? e.what() : e.lines()[0]);
@@ -360,9 +365,7 @@ SweepResult compute_sweep(const std::string& path, const std::vector<Override>& 
 }
 
 void run_sweep(const CommandOptions& options, unsigned jobs, const std::string& shard_text, std::ostream& summary) {
-  std::vector<Override> overrides;
-  overrides.reserve(options.sets.size());
-  for (const std::string& s : options.sets) overrides.push_back(parse_override(s));
+  const std::vector<Override> overrides = parsed_overrides(options);
   SweepOptions o;
   o.jobs = jobs;
   if (!shard_text.empty()) o.shard = parse_shard(shard_text);
@@ -379,13 +382,9 @@ void run_sweep(const CommandOptions& options, unsigned jobs, const std::string& 
     head.add_comment("sweep: " + std::to_string(r.points) + " points");
     text = head.str();
   }
-  {
-    CsvTable rows(r.table.columns());
-    for (const auto& row : r.table.rows()) rows.add_row(row);
-    std::string body = rows.str();
-    body.erase(0, body.find('\n') + 1);  // the header line
-    text += body;
-  }
+  std::string body = r.table.str();  // header + rows (the table has no comment lines)
+  body.erase(0, body.find('\n') + 1);
+  text += body;
   write_output(options.output, text);
   progress.clear();
   const PointRange range = shard_range(r.points, o.shard);
