@@ -255,8 +255,7 @@ class ExponentialRk4 {
 
     State nx = loop_.derivative(x, n);
     const GustVector g = gust_remainder(nx, dg);  // B n
-    nx.template head<vehicle_size>() -=
-        l_.template topRows<vehicle_size>().lazyProduct(d.template head<linear_size>());
+    nx.template head<vehicle_size>() -= vehicle_rows(l_, dv, dg);
     const VehicleVector q_g = vehicle_gust(k.q, g), phi1_g = vehicle_gust(k.h_phi1, g);
     const VehicleVector e2d = vehicle_rows(k.e_half, dv, dg);
     const VehicleVector ed = vehicle_rows(k.e, dv, dg);
@@ -272,13 +271,15 @@ class ExponentialRk4 {
     a.template head<vehicle_size>() = ref_v + e2d + vehicle_block(k.q).lazyProduct(vehicle_part(nx)) + q_g;
     set_gust(a, a_g);
     a.template tail<quadrature_size>() += half * nx.template tail<quadrature_size>();
-    const State na = vehicle_remainder(a, n);
+    // Stages a and b share their gust state, hence the gust columns of L (x − x_ref).
+    const VehicleVector l_a_g = vehicle_gust(l_, GustVector(a_g - gust_part(reference_)));
+    const State na = vehicle_remainder(a, n, l_a_g);
 
     State b = x;
     b.template head<vehicle_size>() = ref_v + e2d + vehicle_block(k.q).lazyProduct(vehicle_part(na)) + q_g;
     set_gust(b, a_g);
     b.template tail<quadrature_size>() += half * na.template tail<quadrature_size>();
-    const State nb = vehicle_remainder(b, n);
+    const State nb = vehicle_remainder(b, n, l_a_g);
 
     State cs = a;
     const VehicleVector av = a.template head<vehicle_size>() - ref_v;
@@ -288,7 +289,7 @@ class ExponentialRk4 {
     set_gust(cs, end_g);
     cs.template tail<quadrature_size>() +=
         half * (Scalar(2) * nb.template tail<quadrature_size>() - nx.template tail<quadrature_size>());
-    const State nc = vehicle_remainder(cs, n);
+    const State nc = vehicle_remainder(cs, n, vehicle_gust(l_, GustVector(end_g - gust_part(reference_))));
 
     State out;
     out.template head<vehicle_size>() =
@@ -313,11 +314,11 @@ class ExponentialRk4 {
   using GustVector = Vector<Scalar, gust_size>;
 
   /// N(x, n) with only the vehicle rows corrected by L (the gust rows of N are G, formed once by
-  /// gust_remainder; the quadrature rows are f's).
-  [[nodiscard]] State vehicle_remainder(const State& x, const Noise& n) const noexcept {
+  /// gust_remainder; the quadrature rows are f's); l_gust = L_vg (x_g − x_ref,g), given.
+  [[nodiscard]] State vehicle_remainder(const State& x, const Noise& n, const VehicleVector& l_gust) const noexcept {
     State r = derivative_without_gust_rows(x, n);
     r.template head<vehicle_size>() -=
-        l_.template topRows<vehicle_size>().lazyProduct((x - reference_).template head<linear_size>());
+        VehicleVector(vehicle_block(l_).lazyProduct(VehicleVector(vehicle_part(x) - reference_.template head<vehicle_size>()))) + l_gust;
     return r;
   }
   /// f without the gust rows where the loop offers it (sim::ClosedLoop), else f.
