@@ -1,9 +1,10 @@
 // exponential_rk4 (ETDRK4 on the trim linearization): exact where the paper's loop is linear,
-// fourth order where it is not, stable at one step per hold on the stiff certified F-16 loop, and
-// within 1e-6 of CVODE at rtol 1e-10 over the 60-s Dryden run.
+// fourth order where it is not, stable at one step per hold on the stiff certified F-16 loop; what
+// limits its accuracy over the 60-s Dryden run (the gust-by-gust terms of Eq. 56).
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <utility>
 
 #include "nlhinf/sim/exponential_rk4.hpp"
 #include "sim/sim_fixtures.hpp"
@@ -26,6 +27,37 @@ sim::SimulationOptions etd_options(int substeps, double duration, double output_
 template <class Loop>
 typename Loop::State zero_state(const Loop& loop) {
   return loop.initial_state(V3::Zero(), V3::Zero(), identity_quaternion<double>());
+}
+
+/// Dryden with Eq. (56) altered, to find what limits exponential_rk4's accuracy: 1 drops the
+/// gust-by-gust terms −m_s Δω × Δσ and −Δω × I_M Δω (what stays is linear in the gust), 2 also
+/// takes Σ, Ω at the trim (Eq. 56 linear in the gust alone, no product with the vehicle state).
+template <int variant>
+struct AlteredDryden : sim::DrydenGust<double> {
+  using sim::DrydenGust<double>::DrydenGust;
+  [[nodiscard]] Vector6<double> disturbance(const MassProperties<double>& body, const Trim<double>& trim,
+                                            const V3& velocity, const V3& body_rate, const State& xg) const noexcept {
+    const Vector6<double> g = gust_velocities(xg);
+    const V3 d_sigma = g.head<3>(), d_omega = g.tail<3>();
+    const V3 sigma_total = variant == 1 ? velocity : trim.velocity;
+    const V3 rate_total = variant == 1 ? body_rate : trim.body_rate;
+    const Matrix3<double>& im = body.inertia();
+    Vector6<double> d;
+    d.head<3>() = body.mass() * (cross(sigma_total, d_omega) - cross(rate_total, d_sigma));
+    d.tail<3>() = cross(V3(im * trim.body_rate), d_omega) - cross(rate_total, V3(im * d_omega));
+    return d;
+  }
+};
+
+template <class Gust>
+std::pair<double, double> etd_error_2s(const Design& d, const Gust& gust) {
+  const auto loop = make_loop(d, mode1_law, gust);
+  const auto x0 = zero_state(loop);
+  const auto reference = simulate(loop, x0, cvode_options(sim::Method::adams, 2, 0.01, 0.01, 1e-10, 1e-15));
+  const auto tr = simulate_exponential(loop, x0, etd_options(1, 2, 0.01, 0.01));
+  REQUIRE(reference.report.ok());
+  REQUIRE(tr.report.ok());
+  return {block_error(tr, reference, 0, 3), block_error(tr, reference, 3, 3)};
 }
 
 }  // namespace
@@ -182,4 +214,22 @@ TEST_CASE("exponential_rk4 in the attitude modes under disturbance from the trim
   // Measured 6.3e-10, 5.7e-9, 1.1e-14, 1.6e-5: hover has no trim motion, so N is only the tiny
   // Coriolis and attitude terms (the quadratures still see the held noise through d).
   check(make_loop(lynx, hover_law, hover_gauss_markov()), "hover (Lynx, Gauss-Markov)", 2e-9, 2e-8, 1e-13, 5e-5);
+}
+
+TEST_CASE("exponential_rk4: the gust-by-gust terms of Eq. (56) make nearly all of its omega error (F-16, Dryden, 1 step per hold)") {
+  // docs/performance.md ("60-s run"): why one step per hold leaves omega at 7.5e-4 relative
+  // error. The same run with Eq. (56) altered (AlteredDryden) against CVODE at rtol 1e-10.
+  const Design d = f16_design();
+  const auto dryden = f16_dryden(d, 1750);
+  const auto [sigma0, omega0] = etd_error_2s(d, dryden);
+  const auto [sigma1, omega1] = etd_error_2s(d, AlteredDryden<1>(dryden.filter()));
+  const auto [sigma2, omega2] = etd_error_2s(d, AlteredDryden<2>(dryden.filter()));
+  WARN("relative error at 1 step per hold over 2 s: Eq. (56) as printed sigma " << sigma0 << ", omega " << omega0
+       << "; without the gust-by-gust terms sigma " << sigma1 << ", omega " << omega1
+       << "; linear in the gust at the trim sigma " << sigma2 << ", omega " << omega2);
+  CHECK(omega0 > 1e-4);          // measured 7.5e-4
+  CHECK(omega1 < omega0 / 50);   // measured 6.1e-6: 124 times smaller
+  CHECK(sigma1 < sigma0 / 2);    // measured 4.6e-7 vs 1.7e-6
+  CHECK(omega2 < 1e-8);          // measured 6.8e-10: exact but for the vehicle's own nonlinearity
+  CHECK(sigma2 < 1e-8);
 }
