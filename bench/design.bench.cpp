@@ -1,11 +1,14 @@
 // Gain design (nlhinf::design, Sec. VII.D): the time of one complete design — start scan, SLSQP
 // (COBYLA when needed), polishing and the certification with 1000 sampled HJPDI states — for
 // every mode. Target (issue): ≤ 10 ms each. Counters: `lambda_evals`, the certificate eigenvalue
-// evaluations per design; `certify_only` isolates the certification's share.
+// evaluations per design; `certify_only` isolates the certification's share. The label names the
+// mode and the method that produced the gains (analytic_bounds, closed_form, slsqp, cobyla).
 //
 //   cmake -S . -B build/bench -G Ninja -DCMAKE_BUILD_TYPE=Release -DNLHINF_BUILD_BENCHMARKS=ON -DNLHINF_BUILD_TESTS=OFF
 //   cmake --build build/bench --target bench_design && build/bench/bench/design
 #include <benchmark/benchmark.h>
+
+#include <string>
 
 #include <nlhinf/design.hpp>
 
@@ -37,6 +40,7 @@ DesignProblem problem_for(DesignMode mode) {
 }
 
 void report(benchmark::State& state, const DesignResult& r) {
+  state.SetLabel(std::string(name_of(r.solver)));  // which method produced the gains (slsqp, cobyla, ...)
   state.counters["lambda_evals"] = r.lambda_evaluations;
   state.counters["lambda_max_bar"] = r.lambda_max_bar;
   state.counters["J"] = r.J;
@@ -51,8 +55,8 @@ void BM_min_energy(benchmark::State& state) {
     r = design_min_energy(p, -11.78);
     benchmark::DoNotOptimize(r);
   }
-  state.SetLabel(name_of(p.mode));
   report(state, r);
+  state.SetLabel(std::string(name_of(p.mode)) + "/" + name_of(r.solver));
 }
 
 /// Argument: the mode; J = 9 (feasible for every mode; the paper's 0.0454 is not).
@@ -63,8 +67,8 @@ void BM_max_convergence(benchmark::State& state) {
     r = design_max_convergence(p, 9.0);
     benchmark::DoNotOptimize(r);
   }
-  state.SetLabel(name_of(p.mode));
   report(state, r);
+  state.SetLabel(std::string(name_of(p.mode)) + "/" + name_of(r.solver));
 }
 
 /// The paper's J = 0.0454 for the F-16 (mode 1): infeasible, the boundary infimum λ̄max → 0.25.
@@ -76,6 +80,18 @@ void BM_max_convergence_paper_energy(benchmark::State& state) {
     benchmark::DoNotOptimize(r);
   }
   report(state, r);
+}
+
+/// Design "bounds" (margin 1.1 × the analytic bounds, then certified): no NLopt, the baseline.
+void BM_bounds(benchmark::State& state) {
+  const DesignProblem p = problem_for(static_cast<DesignMode>(state.range(0)));
+  DesignResult r;
+  for (auto _ : state) {
+    r = design_bounds(p, 1.1);
+    benchmark::DoNotOptimize(r);
+  }
+  report(state, r);
+  state.SetLabel(std::string(name_of(p.mode)) + "/" + name_of(r.solver));
 }
 
 /// The certification alone (λmax + 1000 HJPDI samples) at the bounds solution.
@@ -96,6 +112,7 @@ void modes(benchmark::internal::Benchmark* b) {
 
 }  // namespace
 
+BENCHMARK(BM_bounds)->Apply(modes);
 BENCHMARK(BM_min_energy)->Apply(modes);
 BENCHMARK(BM_max_convergence)->Apply(modes);
 BENCHMARK(BM_max_convergence_paper_energy)->Unit(benchmark::kMillisecond);
