@@ -20,6 +20,7 @@
 #include "nlhinf/core/weights.hpp"
 
 #include "nlhinf/control/hover.hpp"
+#include "nlhinf/control/sampled_controller.hpp"
 #include "nlhinf/control/velocity_attitude.hpp"
 #include "nlhinf/control/velocity_body_rate.hpp"
 

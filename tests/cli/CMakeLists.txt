@@ -85,7 +85,8 @@ nlhinf_cli_test("--set without '=' is a usage error (exit 2)"
 
 # ---- check -----------------------------------------------------------------------------------
 foreach(scenario f16_velocity_body_rate f16_velocity_body_rate_bounds f16_velocity_attitude lynx_hover
-                 lynx_hover_velocity_only f16_gust_L1750 f16_far_initial_conditions lynx_hover_gauss_markov)
+                 lynx_hover_velocity_only f16_gust_L1750 f16_far_initial_conditions lynx_hover_gauss_markov
+                 f16_saturation)
   nlhinf_cli_test("check accepts the shipped scenario ${scenario}.toml"
     ARGS check ${_scenarios}/${scenario}.toml STDOUT "^ok\n$" STDERR "^$")
 endforeach()
@@ -196,6 +197,28 @@ nlhinf_cli_test("run lynx_hover_velocity_only (Fig. 7): sigma(0) = 100 ft/s, ome
   ARGS run ${_scenarios}/lynx_hover_velocity_only.toml --set simulation.duration=0.05
   STDOUT "\n# mode: hover_velocity_only" "\n# integrator: adams \\(CVODE\\), rtol = 1e-10"
   CSV "u=^100$" "w=^100$" "r=^0\\.1$" "U=^100$" "l=^0$" "m=^0$" "n=^0$" "eta=^1$" "E=^[0-9]")
+# The sampled-data controller (docs/simulation.md, "Sampled-data controller"): where saturation
+# breaks the paper's global-stability claim. The same certified F-16 design from the same large
+# initial error: the continuous law and the unbounded 500 Hz controller recover, the one limited to
+# 200 ft*lbf per axis does not (its rate error falls to 0.37 rad/s by 20 s, then grows).
+set(_saturation ${_scenarios}/f16_saturation.toml)
+nlhinf_cli_test("run f16_saturation (60 s): the 500 Hz controller limited to 200 ft*lbf does not recover the spinning trim"
+  ARGS run ${_saturation} --set simulation.duration=60
+  STDOUT "\n# controller: sampled-data controller at 500 Hz \\(zero-order hold\\), saturation [^\n]*\\[200, 200, 200\\] ft\\*lbf\n"
+         "\n# integrator: rk4_hold, [0-9]+ substeps per segment \\(0\\.5 s holds cut at the 0\\.002 s samples\\)"
+  STDERR "30001 samples, [1-9][0-9]* saturated, 0 rejected" "final: \\|sigma\\| = [0-9.]+, \\|omega\\| = 0\\.[3-9][0-9]* rad/s"
+  CSV "l=^-200$" "m=^200$" "n=^-200$" "p=^0\\.3$")
+nlhinf_cli_test("run f16_saturation without limits: the same 500 Hz controller recovers (|omega| below 1e-6 rad/s at 60 s)"
+  ARGS run ${_saturation} --set simulation.duration=60 --set "controller.limits.moment=[1e12, 1e12, 1e12]" -o @WORK@/out.csv
+  STDERR "30001 samples, 0 saturated, 0 rejected" "final: \\|sigma\\| = [0-9.]+e-[0-9]+, \\|omega\\| = [0-9.]+e-(0[6-9]|[1-9][0-9]) rad/s"
+  FILES out.csv)
+nlhinf_cli_test("run f16_saturation's design and initial error with the continuous law: recovers (|omega| below 1e-6 rad/s at 60 s)"
+  ARGS run ${_scenarios}/f16_velocity_body_rate.toml --set controller.rho_sigma=0.01 --set controller.rho_omega=0.01
+       --set "controller.design=\"min_energy\"" --set controller.beta=-1e-5 --set "initial.velocity_error=[50, -20, 10]"
+       --set "initial.rate_error=[0.3, -0.3, 0.3]" --set simulation.duration=60 -o @WORK@/out.csv
+  STDERR "final: \\|sigma\\| = [0-9.]+e-[0-9]+, \\|omega\\| = [0-9.]+e-(0[6-9]|[1-9][0-9]) rad/s"
+  STDERR_NOT "controller: sampled" FILES out.csv)
+
 nlhinf_cli_test("run lynx_hover_gauss_markov: the Gauss-Markov outputs are the disturbance, gust velocity columns empty"
   ARGS run ${_scenarios}/lynx_hover_gauss_markov.toml --set simulation.duration=0.05
   STDOUT "\n# disturbance: gauss_markov \\(body-axis force and moment\\), rms force \\[200, 200, 200\\] lbf"

@@ -15,6 +15,7 @@ int assertions_failed = 0;
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #if defined(__cpp_exceptions) || defined(__EXCEPTIONS)
 #error "this TU must be compiled with -fno-exceptions"
@@ -132,6 +133,29 @@ void run(const char* scalar, double tolerance) {
   check((u3.template tail<3>() - ua).norm() <= S(1e-6) * ua.norm(), "HoverMode::control = [Eq. (52); Eq. (48)]");
   check(HoverMode<S>::create(lynx, gamma_too_small, hover_gains).status == Status::gamma_not_above_rho_u,
         "HoverMode refuses gamma <= rho_u with a status");
+
+  // The sampled-data controller (flight software): the hover mode's law at a sample, clamped,
+  // a NaN rejected with the previous command held, bad limits refused with a status.
+  SaturationLimits<S> limits;
+  limits.moment = Vector3<S>::Constant(S(0.5) * ua.cwiseAbs().maxCoeff());
+  auto sampled = SampledHoverController<S>::create(hover.value, limits);
+  check(sampled.ok(), "SampledHoverController::create");
+  Measurement<S> m;
+  m.velocity = sigma;
+  m.body_rate = Vector3<S>(S(0.1), S(0.1), S(0.1));
+  m.attitude = q;
+  const Command<S> c = sampled.value.update(m);
+  check(c.force == u3.template head<3>(), "sampled controller: the force is Eq. (52) at the sample");
+  check((c.status.bits & ControllerStatus::saturated_moment) != 0 && (c.status.bits & ControllerStatus::saturated_force) == 0,
+        "sampled controller: the moment is clamped and flagged, the force not");
+  check((c.moment.cwiseAbs().array() <= limits.moment.array()).all(), "sampled controller: |u_omega| <= limit");
+  m.body_rate(0) = std::numeric_limits<S>::quiet_NaN();
+  const Command<S> r = sampled.value.update(m);
+  check(r.status.bits == ControllerStatus::input_rejected && r.stacked() == c.stacked(),
+        "sampled controller: a NaN is rejected, the previous command held");
+  limits.force(2) = S(-1);
+  check(SampledHoverController<S>::create(hover.value, limits).status == Status::non_positive_limit,
+        "sampled controller: a negative limit is refused with a status");
 }
 
 }  // namespace

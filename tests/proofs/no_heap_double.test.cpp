@@ -4,6 +4,7 @@
 #define NLHINF_PROOF_SCALAR double
 #include "no_heap_core.cases.hpp"
 #include "no_heap_control.cases.hpp"
+#include "no_heap_sampled.cases.hpp"
 
 #include <new>
 #include <vector>

@@ -2,3 +2,4 @@
 #define NLHINF_PROOF_SCALAR float
 #include "no_heap_core.cases.hpp"
 #include "no_heap_control.cases.hpp"
+#include "no_heap_sampled.cases.hpp"

@@ -9,6 +9,11 @@ nlhinf_add_catch_test(sim_tests
   LIBRARIES nlhinf::sim)
 target_compile_options(sim_tests PRIVATE ${_sim_debug_optimization})
 
+# The sampled-data loop (sim/sampled_loop.hpp): a target of its own, so the flight-software
+# controller's tests build without the whole simulation suite.
+nlhinf_add_catch_test(sim_sampled_tests SOURCES sampled_loop.test.cpp LIBRARIES nlhinf::sim)
+target_compile_options(sim_sampled_tests PRIVATE ${_sim_debug_optimization})
+
 # The no-heap proof of the real-time part (closed_loop.hpp, gust_models.hpp, rk4_hold.hpp), with
 # the detector of tests/proofs (it replaces operator new, so it is a program of its own).
 nlhinf_add_catch_test(sim_no_heap

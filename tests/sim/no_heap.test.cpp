@@ -5,6 +5,7 @@
 #include "proofs/no_heap_catch.hpp"
 
 #include "nlhinf/sim/exponential_rk4.hpp"
+#include "nlhinf/sim/sampled_loop.hpp"
 #include "sim/sim_fixtures.hpp"
 
 using namespace nlhinf;
@@ -52,4 +53,43 @@ TEST_CASE("sim: the closed-loop right-hand side, samples, rk4_hold and exponenti
   const sim::OpenLoopLaw<double> open(f16.body, f16.weights), open_bar(f16.body_bar(), f16.weights);
   check_loop(sim::ClosedLoop<sim::OpenLoopLaw<double>, sim::DrydenGust<double>>(
       f16.body, f16.trim, open, open_bar, f16.normalization, f16_dryden(f16, 1750)));
+}
+
+namespace {
+template <class Law, class Gust>
+void check_sampled_loop(const sim::ClosedLoop<Law, Gust>& loop) {
+  using Loop = sim::SampledLoop<Law, Gust>;
+  SaturationLimits<double> limits;
+  limits.force.setConstant(1.0);  // lbf: every mode's command saturates
+  limits.moment.setConstant(100.0);
+  const auto controller = SampledController<typename Law::Mode>::create(loop.law().mode(), limits);
+  REQUIRE(controller.ok());
+  Loop sampled;
+  NLHINF_CHECK_NO_HEAP(sampled = Loop(loop, controller.value, 200.0));
+  typename Loop::State x = sampled.initial_state(V3(10, -5, 2), V3(0.1, -0.05, 0.02), Quaternion<double>(0.9, 0.1, 0.3, 0.2));
+  typename Loop::State dx = Loop::State::Zero();
+  const typename Loop::Noise n = Loop::Noise::Constant(1.0);
+  typename Loop::Sample s;
+  ControllerStatus status;
+  sim::Rk4HoldResult r;
+  NLHINF_CHECK_NO_HEAP(status = sampled.hold(x));
+  NLHINF_CHECK_NO_HEAP(dx = sampled.derivative(x, n));
+  NLHINF_CHECK_NO_HEAP(s = sampled.sample(x));
+  NLHINF_CHECK_NO_HEAP(Loop::normalize_attitude(x));
+  NLHINF_CHECK_NO_HEAP(r = sim::rk4_hold(sampled, x, n, 0.005, 4));
+  CHECK(status.any_saturated());
+  CHECK(r.ok());
+  CHECK(std::isfinite(dx.sum() + s.h1));
+  CHECK(Loop::counts(x).samples == 1);
+}
+}  // namespace
+
+TEST_CASE("sim: the sampled-data loop's sample-and-hold, right-hand side and rk4_hold allocate nothing (every mode law)", "[no-heap]") {
+  const Design f16 = f16_design();
+  const Design f16_attitude = f16_design(Gains::bounds, true);
+  const Design lynx = lynx_design();
+  check_sampled_loop(make_loop(f16, mode1_law, f16_dryden(f16, 1750)));
+  check_sampled_loop(make_loop(f16_attitude, mode2_law, sim::NoGust<double>()));
+  check_sampled_loop(make_loop(lynx, hover_law, hover_gauss_markov()));
+  check_sampled_loop(make_loop(lynx, hover_velocity_law, sim::NoGust<double>()));
 }

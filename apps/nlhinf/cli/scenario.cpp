@@ -667,6 +667,9 @@ void validate_controller(Reader& r, Scenario& s, bool trim_ok) {
   c.margin = r.number("controller.margin");
   c.beta = r.number("controller.beta");
   c.energy = r.number("controller.energy");
+  c.sample_rate = r.number("controller.sample_rate");
+  c.force_limit_given = r.vector3("controller.limits.force", c.force_limit);
+  c.moment_limit_given = r.vector3("controller.limits.moment", c.moment_limit);
 
   // Weights: γ and ρu have no sensible default (they define the problem); ρσ, ρω, ρη default to 1.
   const bool designs = mode && *mode != Mode::open_loop;
@@ -689,6 +692,17 @@ void validate_controller(Reader& r, Scenario& s, bool trim_ok) {
   if (!mode) return;
   c.mode = *mode;
   const std::string mode_name(name_of(*mode));
+
+  // The sampled-data controller (docs/simulation.md, "Sampled-data controller").
+  if (*mode == Mode::open_loop) {
+    for (const char* key : {"controller.sample_rate", "controller.limits"})
+      if (r.present(key))
+        r.problem(key, "controller.mode = \"open_loop\" has no control law to sample or saturate (u = 0): remove " +
+                           std::string(key) + " or choose a mode");
+  } else if (r.present("controller.limits") && !r.present("controller.sample_rate")) {
+    r.problem("controller.limits", "saturation limits belong to the sampled-data controller: give "
+                                   "controller.sample_rate (Hz) too (the continuous law of the paper is unbounded)");
+  }
 
   if (designs && weights_ok) {
     const Status st = validate(c.weights);
@@ -801,6 +815,9 @@ void validate_simulation(Reader& r, Scenario& s) {
   sim.max_step = r.number("simulation.max_step");
   sim.max_steps = r.integer("simulation.max_steps");
   sim.initial_step = r.number("simulation.initial_step");
+  if (s.controller.sample_rate && sim.method && *sim.method == IntegrationMethod::exponential_rk4)
+    r.problem("simulation.method", "exponential_rk4 linearizes the continuous law about the trim and cannot integrate "
+                                   "the sampled-data controller (controller.sample_rate): use rk4_hold, adams or bdf");
   if (sim.duration && sim.output_step && *sim.output_step > *sim.duration)
     r.problem("simulation.output_step", "must not exceed simulation.duration = " + format_number(*sim.duration) +
                                             " (got " + format_number(*sim.output_step) + ")");
@@ -822,6 +839,14 @@ void validate_simulation(Reader& r, Scenario& s) {
                   format_number(kMaxPoints) + " are supported");
   };
   check_grid("simulation.output_step", sim.output_step, std::min(0.01, *sim.duration), "output rows");
+  if (const std::optional<double>& rate = s.controller.sample_rate) {
+    const double samples = *sim.duration * *rate;
+    if (samples > kMaxPoints)
+      r.problem("controller.sample_rate", "simulation.duration x controller.sample_rate = " + format_number(*sim.duration) +
+                                              " s x " + format_number(*rate) + " Hz is " + approximately(samples) +
+                                              " controller samples; at most " + format_number(kMaxPoints) +
+                                              " are supported");
+  }
   if (s.gust.model != GustModel::none) check_grid("gust.sample_time", s.gust.sample_time, 0.01, "noise holds");
 }
 

@@ -41,6 +41,7 @@
 ///   validation; its problems are reported as "--set KEY".
 
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -106,6 +107,14 @@ struct ControllerSpec {
   GainUnits gains = GainUnits::normalized;
   std::optional<double> c_sigma, c_omega, c_omega_eps;  ///< in the units of `gains`
   std::optional<double> margin, beta, energy;
+  /// Sampled-data controller (control/sampled_controller.hpp): the rate f_s (Hz) of the
+  /// zero-order hold; absent = the continuous law. Limits: |u_σ,i| ≤ force_limit(i) (lbf or N),
+  /// |u_ω,i| ≤ moment_limit(i) (ft*lbf or N*m); +infinity where not given.
+  std::optional<double> sample_rate;
+  nlhinf::Vector3<double> force_limit = nlhinf::Vector3<double>::Constant(std::numeric_limits<double>::infinity());
+  nlhinf::Vector3<double> moment_limit = nlhinf::Vector3<double>::Constant(std::numeric_limits<double>::infinity());
+  bool force_limit_given = false;
+  bool moment_limit_given = false;
 };
 
 /// [initial]: deviations from trim at t = 0 (zero where not given).

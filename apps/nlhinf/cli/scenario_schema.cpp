@@ -52,6 +52,10 @@ std::vector<KeySpec> make_keys() {
     {"controller.margin", K::number, R::above_one, {}, true, false},
     {"controller.beta", K::number, R::negative, {}, true, false},
     {"controller.energy", K::number, R::positive, {}, true, false},
+    {"controller.sample_rate", K::number, R::positive, {}, false, false},
+    {"controller.limits", K::table, R::any, {}, false, false},
+    {"controller.limits.force", K::vector3, R::positive, {}, false, false},
+    {"controller.limits.moment", K::vector3, R::positive, {}, false, false},
 
     {"initial", K::table, R::any, {}, false, false},
     {"initial.velocity_error", K::vector3, R::any, {}, false, false},

@@ -24,6 +24,7 @@ enum class Status {
   non_positive_sample_time,       ///< a noise hold interval (sample time) must be > 0
   negative_intensity,             ///< a gust intensity σ must be ≥ 0
   non_positive_correlation_time,  ///< a Gauss–Markov correlation time τ must be > 0
+  non_positive_limit,             ///< a saturation limit must be > 0 (+∞ = that axis unlimited)
 };
 
 /// A short English description of a status, for messages.
@@ -50,6 +51,7 @@ enum class Status {
     case Status::non_positive_sample_time: return "sample time (noise hold interval) must be positive";
     case Status::negative_intensity: return "gust intensity must not be negative";
     case Status::non_positive_correlation_time: return "Gauss-Markov correlation time must be positive";
+    case Status::non_positive_limit: return "saturation limits must be positive (infinity: the axis is unlimited)";
   }
   return "unknown status";
 }

@@ -151,7 +151,7 @@ inline double velocity_loop_min_energy_gain(const DesignProblem& pr, double beta
   const DecisionVector bounds_point = decision_of(problem.mode, start_gains);
   double largest = 0;
   for (int i = 0; i < n; ++i) largest = std::fmax(largest, bounds_point.p[i]);
-  double start[3], lowest[3];
+  double start[3] = {0, 0, 0}, lowest[3] = {0, 0, 0};
   double lowest_lambda = std::numeric_limits<double>::infinity();
   for (double tau = 1;; tau *= 2) {
     for (int i = 0; i < n; ++i) start[i] = tau * bounds_point.p[i];

@@ -16,6 +16,15 @@
 ///   error tolerance), or for rk4_hold one extra RK4 step from the last substep boundary to the
 ///   output time (fourth-order, and off the trajectory: the trajectory does not depend on the
 ///   output times).
+/// - Sampled loops (sim/sampled_loop.hpp, `Loop::is_sampled`): the controller samples the state at
+///   t_k = k/f_s (k ≥ 0, f_s = loop.sample_rate()) and holds its command. The integration then
+///   restarts at the union of the hold boundaries and the sample instants (two boundaries within
+///   10⁻⁹ of the shorter interval are one): a new noise sample at each hold boundary, a new
+///   command (loop.hold(x), from the state reached there) at each sample instant, before the
+///   output at that instant (the hold is right-continuous: the row at t_k shows the command of
+///   [t_k, t_{k+1})), then q re-normalized as at every boundary. The sample at t = 0 comes before
+///   the first output, and one at T is taken when T is a sample instant. rk4_hold takes
+///   `substeps` steps per segment between boundaries; exponential_rk4 refuses a sampled loop.
 
 #include <algorithm>
 #include <cmath>
@@ -82,6 +91,13 @@ template <class System>
 struct has_loop_layout<System, std::void_t<decltype(System::gust_index), decltype(System::gust_size)>>
     : std::true_type {};
 
+/// True for sampled-data loops (sim/sampled_loop.hpp): hold(x) at every sample instant.
+template <class System, class = void>
+struct is_sampled_loop : std::false_type {};
+template <class System>
+struct is_sampled_loop<System, std::void_t<decltype(System::is_sampled)>>
+    : std::bool_constant<System::is_sampled> {};
+
 /// exponential_rk4's integrator and coefficient types, or placeholders for other systems.
 template <class System, bool enabled = has_loop_layout<System>::value>
 struct exponential_types {  // placeholders
@@ -129,8 +145,46 @@ template <bool with_exponential = true, class Loop, class NoiseSource, class Sin
   std::int64_t hold_count = holds.count_to(end);
   if (hold_count == 0 || std::abs(holds.at(hold_count) - end) > 1e-9 * hold) ++hold_count;
   const auto hold_end = [&](std::int64_t k) { return k + 1 >= hold_count ? end : holds.at(k + 1); };
-  const double tolerance = 1e-9 * std::min(hold, options.output_step);
 
+  // Sample instants of a sampled loop, t_k = k/f_s (one correctly rounded division each).
+  constexpr bool sampled = detail::is_sampled_loop<Loop>::value;
+  double sample_rate = 0;
+  if constexpr (sampled) sample_rate = static_cast<double>(loop.sample_rate());
+  const double period = sampled && sample_rate > 0 ? 1 / sample_rate : 0;
+  const double tolerance = 1e-9 * std::min({hold, options.output_step, period > 0 ? period : hold});
+  std::int64_t sample_index = 0;  // the current sample interval [t_k, t_{k+1})
+  const auto sample_end = [&](std::int64_t k) { return static_cast<double>(k + 1) / sample_rate; };
+  // The segments: [t, segment_end(k)) inside hold k, cut at the next sample instant. After a
+  // segment, next_segment() says whether it ended its hold (new noise) and steps the sample index.
+  const auto segment_end = [&](std::int64_t k) {
+    const double h_end = hold_end(k);
+    if (period > 0) {
+      const double s_end = sample_end(sample_index);
+      if (s_end < h_end - tolerance) return s_end;
+    }
+    return h_end;
+  };
+  bool new_sample = false;
+  const auto next_segment = [&](std::int64_t k, double reached) {
+    if (period > 0 && std::abs(sample_end(sample_index) - reached) <= tolerance) {
+      ++sample_index;
+      new_sample = true;
+    }
+    return std::abs(hold_end(k) - reached) <= tolerance;
+  };
+  const auto take_sample = [&](State& y) {
+    if constexpr (sampled) {
+      if (new_sample) (void)loop.hold(y);
+    } else {
+      (void)y;
+    }
+    new_sample = false;
+  };
+
+  if (period > 0) {
+    new_sample = true;
+    take_sample(x);  // t_0 = 0
+  }
   sink(0.0, static_cast<const State&>(x));
   std::size_t j = 0;  // next output
   double t = 0;
@@ -183,10 +237,12 @@ template <bool with_exponential = true, class Loop, class NoiseSource, class Sin
       return rk4_step(loop, y, n, h);
     };
 
-    for (std::int64_t k = 0; k < hold_count; ++k) {
-      const double t_end = hold_end(k);
-      const Noise n = noise();
-      if (k > 0) Loop::normalize_attitude(x);
+    Noise n{};
+    bool new_hold = true;
+    for (std::int64_t k = 0; k < hold_count;) {
+      const double t_end = segment_end(k);
+      if (new_hold) n = noise();
+      if (t > 0) Loop::normalize_attitude(x);
       const double h = (t_end - t) / substeps;
       const bool interior_output = j < outputs.size() && outputs[j] < t_end - tolerance;
       if (!exponential && !interior_output && st.steps + substeps <= budget) {
@@ -215,6 +271,9 @@ template <bool with_exponential = true, class Loop, class NoiseSource, class Sin
       }
       ++st.holds;
       t = t_end;
+      new_hold = next_segment(k, t_end);
+      if (new_hold) ++k;
+      take_sample(x);  // at t_k the output shows the new command (the hold is right-continuous)
       if (j < outputs.size() && std::abs(outputs[j] - t_end) <= tolerance) {
         sink(outputs[j], static_cast<const State&>(x));
         ++j;
@@ -242,10 +301,12 @@ template <bool with_exponential = true, class Loop, class NoiseSource, class Sin
     return report;
   };
   if (!integrator.setup().ok()) return finish(integrator.setup());
-  for (std::int64_t k = 0; k < hold_count; ++k) {
-    const double t_end = hold_end(k);
-    const Noise n = noise();
-    if (k > 0) Loop::normalize_attitude(x);
+  Noise n{};
+  bool new_hold = true;
+  for (std::int64_t k = 0; k < hold_count;) {
+    const double t_end = segment_end(k);
+    if (new_hold) n = noise();
+    if (t > 0) Loop::normalize_attitude(x);
     CvodeReport r = integrator.restart(t, x, n);
     if (!r.ok()) return finish(r);
     for (;;) {
@@ -254,7 +315,7 @@ template <bool with_exponential = true, class Loop, class NoiseSource, class Sin
       const bool at_end = r.flag == CV_TSTOP_RETURN || r.time >= t_end;
       const double reached = at_end ? t_end - tolerance : r.time;
       while (j < outputs.size() && outputs[j] <= reached && outputs[j] < t_end - tolerance) {
-        State y;
+        State y = x;  // (filled by interpolate; initialized for -Wmaybe-uninitialized)
         r = integrator.interpolate(outputs[j], y);  // CVODE's interpolant, within its tolerance
         if (!r.ok()) return finish(r);
         sink(outputs[j], static_cast<const State&>(y));
@@ -265,6 +326,9 @@ template <bool with_exponential = true, class Loop, class NoiseSource, class Sin
     integrator.state(x);
     ++report.statistics.holds;
     t = t_end;
+    new_hold = next_segment(k, t_end);
+    if (new_hold) ++k;
+    take_sample(x);  // at t_k the output shows the new command (the hold is right-continuous)
     if (j < outputs.size() && std::abs(outputs[j] - t_end) <= tolerance) {
       sink(outputs[j], static_cast<const State&>(x));
       ++j;

@@ -17,6 +17,7 @@
 #include <nlhinf/gust/held_noise.hpp>
 #include <nlhinf/sim/closed_loop.hpp>
 #include <nlhinf/sim/gust_models.hpp>
+#include <nlhinf/sim/sampled_loop.hpp>
 #include <nlhinf/sim/simulate.hpp>
 #include <nlhinf/version.hpp>
 
@@ -169,7 +170,14 @@ struct Outcome {
   RunMetrics metrics;
   RunStatistics statistics;
   double csv_seconds = 0;  ///< of which formatting CSV rows
+  std::optional<sim::SampleCounts> samples;  ///< a sampled loop's counts at T
 };
+
+/// True for sim::SampledLoop.
+template <class Loop, class = void>
+struct is_sampled : std::false_type {};
+template <class Loop>
+struct is_sampled<Loop, std::void_t<decltype(Loop::is_sampled)>> : std::bool_constant<Loop::is_sampled> {};
 
 /// Integrates `loop` from x0, writing every output to `csv` when given, and computes its metrics.
 template <class Loop, class NoiseSource>
@@ -207,6 +215,7 @@ Outcome integrate(const Loop& loop, const typename Loop::State& x0, const sim::S
   out.statistics.jacobian_rhs_evaluations = st.jacobian_rhs_evaluations;
   out.statistics.holds = st.holds;
   out.statistics.restarts = st.restarts;
+  if constexpr (is_sampled<Loop>::value) out.samples = Loop::counts(x);  // also when the run failed
   if (!out.report.ok()) return out;
 
   const sim::LoopSample<double> end = loop.sample(x);
@@ -251,6 +260,21 @@ struct Context {
   RunResult& result;
 };
 
+/// "sampled at f Hz (zero-order hold), limits ..." for the CSV metadata and the summary.
+std::string sampled_text(const Scenario& s) {
+  const ControllerSpec& c = s.controller;
+  std::string text = "sampled-data controller at " + format_number(*c.sample_rate) + " Hz (zero-order hold)";
+  const std::string force = s.units == Units::si ? "N" : "lbf";
+  const std::string moment = s.units == Units::si ? "N*m" : "ft*lbf";
+  const auto vector = [](const Vector3<double>& v) {
+    return "[" + format_number(v(0)) + ", " + format_number(v(1)) + ", " + format_number(v(2)) + "]";
+  };
+  if (!c.force_limit_given && !c.moment_limit_given) return text + ", no saturation";
+  text += ", saturation |u_sigma| <= " + (c.force_limit_given ? vector(c.force_limit) + " " + force : "none") +
+          ", |u_omega| <= " + (c.moment_limit_given ? vector(c.moment_limit) + " " + moment : "none");
+  return text;
+}
+
 std::string method_name(sim::Method m) {
   switch (m) {
     case sim::Method::adams: return "adams";
@@ -261,16 +285,22 @@ std::string method_name(sim::Method m) {
   return "?";
 }
 
-std::string integrator_text(const sim::SimulationOptions& o, bool substeps_given) {
+/// `sample_period` > 0: a sampled-data controller cuts the holds at its samples (sim::simulate).
+std::string integrator_text(const sim::SimulationOptions& o, bool substeps_given, double sample_period = 0) {
   std::string text = method_name(o.method);
+  const std::string per_hold =
+      sample_period > 0 ? " per segment (" + format_number(o.hold > 0 ? o.hold : o.output_step) +
+                              " s holds cut at the " + format_number(sample_period) + " s samples)"
+                        : " per " + format_number(o.hold > 0 ? o.hold : o.output_step) + " s hold";
   if (o.method == sim::Method::exponential_rk4) {
     text += ", " + std::to_string(o.substeps) + (o.substeps == 1 ? " step per " : " steps per ") +
             format_number(o.hold > 0 ? o.hold : o.output_step) + " s hold (ETDRK4 on the trim linearization)";
   } else if (o.method == sim::Method::rk4_hold) {
-    text += ", " + std::to_string(o.substeps) + " substeps per " + format_number(o.hold > 0 ? o.hold : o.output_step) +
-            " s hold" + (substeps_given ? "" : " (chosen from the loop's stiffness)");
+    text += ", " + std::to_string(o.substeps) + " substeps" + per_hold +
+            (substeps_given ? "" : " (chosen from the loop's stiffness)");
   } else {
-    text += " (CVODE), rtol = " + format_number(o.cvode.rtol) + ", atol = " + format_number(o.cvode.atol) +
+    text += std::string(" (CVODE") + (sample_period > 0 ? ", re-initialized at every sample" : "") +
+            "), rtol = " + format_number(o.cvode.rtol) + ", atol = " + format_number(o.cvode.atol) +
             ", max_step = " + (o.cvode.max_step > 0 ? format_number(o.cvode.max_step) : std::string("none")) +
             ", initial_step = " + (o.cvode.initial_step > 0 ? format_number(o.cvode.initial_step) : std::string("auto"));
   }
@@ -288,7 +318,9 @@ void run_loop(Context& c, const Loop& loop, MakeNoise make_noise) {
       loop.initial_state(s.initial.velocity_error, s.initial.rate_error, c.q0);
   if (options.method == sim::Method::rk4_hold && !c.settings.substeps_given)
     options.substeps = auto_substeps(loop, x0, options.hold > 0 ? options.hold : options.output_step);
-  result.integrator = integrator_text(options, c.settings.substeps_given);
+  double sample_period = 0;
+  if constexpr (is_sampled<Loop>::value) sample_period = 1 / loop.sample_rate();
+  result.integrator = integrator_text(options, c.settings.substeps_given, sample_period);
   result.duration = options.duration;
 
   const std::vector<double> times = sim::output_times(options.duration, options.output_step);
@@ -301,6 +333,7 @@ void run_loop(Context& c, const Loop& loop, MakeNoise make_noise) {
   csv.comment("integrator: " + result.integrator);
   csv.comment("duration: " + format_number(options.duration) + " s, output_step: " + format_number(options.output_step) +
               " s, units: " + std::string(name_of(s.units)));
+  if (s.controller.sample_rate) csv.comment("controller: " + result.controller);
   csv.header();
 
   // The twin sees the same gusts: the closed loop's noise samples are recorded (up to 2^22 holds,
@@ -327,6 +360,14 @@ void run_loop(Context& c, const Loop& loop, MakeNoise make_noise) {
     return n;
   };
   Outcome closed = integrate(loop, x0, options, noise, c.csv ? &csv : nullptr);
+  if (closed.samples) {
+    SampledRunStatistics st;
+    st.sample_rate = *s.controller.sample_rate;
+    st.samples = static_cast<long>(closed.samples->samples);
+    st.saturated = static_cast<long>(closed.samples->saturated);
+    st.rejected = static_cast<long>(closed.samples->rejected);
+    result.sampled = st;
+  }
   if (!closed.report.ok()) integrator_failed(s, closed.report, options.duration, "");
   result.metrics = closed.metrics;
   result.statistics = closed.statistics;
@@ -341,13 +382,42 @@ void run_loop(Context& c, const Loop& loop, MakeNoise make_noise) {
     sim::SimulationOptions twin_options = options;
     if (options.method == sim::Method::rk4_hold && !c.settings.substeps_given)
       twin_options.substeps = auto_substeps(open, x0, options.hold > 0 ? options.hold : options.output_step);
-    result.twin_integrator = integrator_text(twin_options, c.settings.substeps_given);
+    result.twin_integrator = integrator_text(twin_options, c.settings.substeps_given, sample_period);
     replaying = true;
     Outcome twin = integrate(open, x0, twin_options, noise, nullptr);
     if (!twin.report.ok()) integrator_failed(s, twin.report, options.duration, " in the open-loop twin (u = 0)");
     result.open_loop = twin.metrics;
     result.open_loop_statistics = twin.statistics;
   }
+}
+
+/// True for the mode laws (they have a Mode a SampledController can take), not OpenLoopLaw.
+template <class Law, class = void>
+struct has_mode : std::false_type {};
+template <class Law>
+struct has_mode<Law, std::void_t<typename Law::Mode>> : std::true_type {};
+
+/// Runs the continuous loop, or (controller.sample_rate) the same loop with the sampled-data
+/// controller of its mode in place of the continuous law.
+template <class Law, class Gust, class MakeNoise>
+void run_controlled(Context& c, const sim::ClosedLoop<Law, Gust>& loop, MakeNoise make_noise) {
+  const ControllerSpec& spec = c.scenario.controller;
+  if constexpr (has_mode<Law>::value) {
+    if (spec.sample_rate) {
+      SaturationLimits<double> limits;
+      limits.force = spec.force_limit;
+      limits.moment = spec.moment_limit;
+      const auto controller = SampledController<typename Law::Mode>::create(loop.law().mode(), limits);
+      if (!controller.ok())
+        throw Error(ExitCode::failure, std::string("internal error: the sampled controller refused the limits: ") +
+                                           describe(controller.status));
+      c.result.controller = sampled_text(c.scenario);
+      run_loop(c, sim::SampledLoop<Law, Gust>(loop, controller.value, *spec.sample_rate), make_noise);
+      return;
+    }
+  }
+  c.result.controller = "continuous law";
+  run_loop(c, loop, make_noise);
 }
 
 /// Picks the gust model for the law.
@@ -365,7 +435,7 @@ void run_law(Context& c, const Law& law, const Law& normalized_law) {
     case GustModel::none: {
       c.result.disturbance = "none (d = 0)";
       const sim::ClosedLoop<Law, sim::NoGust<double>> loop(body, trim, law, normalized_law, n, {});
-      run_loop(c, loop, [] { return [] { return sim::NoGust<double>::Noise(); }; });
+      run_controlled(c, loop, [] { return [] { return sim::NoGust<double>::Noise(); }; });
       return;
     }
     case GustModel::dryden: {
@@ -389,7 +459,7 @@ void run_law(Context& c, const Law& law, const Law& normalized_law) {
                                length_unit + ", noise held " + format_number(dt) + " s, seed " + std::to_string(seed);
         const sim::DrydenGust<double> gust(filter.value);
         const sim::ClosedLoop<Law, sim::DrydenGust<double>> loop(body, trim, law, normalized_law, n, gust);
-        run_loop(c, loop, [&] {
+        run_controlled(c, loop, [&] {
           return [source = HeldNoiseSource<DrydenFilterd>(seed, 0, filter.value)]() mutable { return source.next(); };
         });
         return;
@@ -416,7 +486,7 @@ void run_law(Context& c, const Law& law, const Law& normalized_law) {
                              " s, seed " + std::to_string(seed);
       const sim::GaussMarkovGust<double> gust(filter.value);
       const sim::ClosedLoop<Law, sim::GaussMarkovGust<double>> loop(body, trim, law, normalized_law, n, gust);
-      run_loop(c, loop, [&] {
+      run_controlled(c, loop, [&] {
         return [source = HeldNoiseSource<GaussMarkovFilterd>(seed, 0, filter.value)]() mutable { return source.next(); };
       });
       return;
@@ -540,10 +610,15 @@ std::string run_summary(const RunResult& r) {
   o << "run: " << format_number(r.duration) << " s, " << r.rows << " output rows\n";
   o << "  disturbance: " << r.disturbance << '\n';
   o << "  integrator: " << r.integrator << '\n';
+  if (r.sampled) {
+    o << "  controller: " << r.controller << "; " << r.sampled->samples << " samples, " << r.sampled->saturated
+      << " saturated, " << r.sampled->rejected << " rejected\n";
+  }
   const RunStatistics& st = r.statistics;
   o << "  integrator statistics: " << st.steps << " steps, " << st.rhs_evaluations << " right-hand sides";
   if (st.jacobian_rhs_evaluations > 0) o << " (" << st.jacobian_rhs_evaluations << " for Jacobians)";
-  const bool one_segment = r.disturbance.rfind("none", 0) == 0 && r.integrator.find("CVODE") != std::string::npos;
+  const bool one_segment =
+      r.disturbance.rfind("none", 0) == 0 && r.integrator.find("CVODE") != std::string::npos && !r.sampled;
   if (one_segment) {
     o << ", one segment (no noise holds)";
   } else {

@@ -52,6 +52,14 @@ struct RunStatistics {
   double wall_seconds = 0;  ///< never written to the CSV
 };
 
+/// The sampled-data controller's counts over a run (controller.sample_rate given).
+struct SampledRunStatistics {
+  double sample_rate = 0;  ///< f_s (Hz)
+  long samples = 0;        ///< controller updates, t_k = k/f_s in [0, T]
+  long saturated = 0;      ///< updates with at least one axis clamped to controller.limits
+  long rejected = 0;       ///< updates whose measurement was rejected (non-finite)
+};
+
 /// What `run` computed.
 struct RunResult {
   std::string csv;                       ///< the whole `run` CSV, metadata lines included
@@ -68,6 +76,8 @@ struct RunResult {
   double total_seconds = 0;              ///< wall time of compute_run
   std::vector<std::string> warnings;     ///< e.g. keys the mode ignores
   std::optional<DesignRow> design;       ///< the gains simulated (empty for mode open_loop)
+  std::string controller;                ///< "continuous law" or the sampled controller's rate and limits
+  std::optional<SampledRunStatistics> sampled;  ///< the sampled controller's counts (controller.sample_rate)
 };
 
 /// What compute_run should do besides the closed loop.

@@ -1,0 +1,103 @@
+// Flight-software use of nlhinf: the F-16 velocity + body-rate controller of Sec. IV (Eq. 31) as
+// a sampled-data controller running at 100 Hz. Everything the loop needs is loaded once from
+// plain numbers (mass properties, trim, weights, gains computed offline by `nlhinf design`, and
+// actuator limits); the loop itself then only calls update() every 10 ms: noexcept, no heap,
+// O(1). A plant model (Eq. 14, integrated with RK4 over each 10 ms hold) stands in for the
+// vehicle, and a sensor fault (a NaN) is injected once to show that it is rejected.
+//
+// Exit status 0 when the loop converged, the limits held and the fault was rejected; 1 otherwise.
+#include <nlhinf/nlhinf.hpp>
+
+#include <cmath>
+#include <cstdio>
+
+namespace {
+
+using namespace nlhinf;
+using V3 = Vector3<double>;
+
+/// The vehicle between two samples: Eq. (14) under the held command, RK4 in `steps` steps.
+struct Plant {
+  MassPropertiesd body;
+  Trim<double> trim;
+  V3 sigma = V3::Zero(), omega = V3::Zero();  // deviations from trim
+
+  void advance(const Command<double>& u, double dt, int steps) {
+    const double h = dt / steps;
+    for (int i = 0; i < steps; ++i) {
+      const auto f = [&](const V3& s, const V3& w) {
+        return perturbation_dynamics(body, trim, s, w, u.force, u.moment);
+      };
+      const RigidBodyRates<double> k1 = f(sigma, omega);
+      const RigidBodyRates<double> k2 = f(sigma + h / 2 * k1.velocity, omega + h / 2 * k1.body_rate);
+      const RigidBodyRates<double> k3 = f(sigma + h / 2 * k2.velocity, omega + h / 2 * k2.body_rate);
+      const RigidBodyRates<double> k4 = f(sigma + h * k3.velocity, omega + h * k3.body_rate);
+      sigma += h / 6 * (k1.velocity + 2 * k2.velocity + 2 * k3.velocity + k4.velocity);
+      omega += h / 6 * (k1.body_rate + 2 * k2.body_rate + 2 * k3.body_rate + k4.body_rate);
+    }
+  }
+  /// What the sensors read: total velocity and rate (the attitude is not used by this mode).
+  [[nodiscard]] Measurement<double> measure() const {
+    Measurement<double> m;
+    m.velocity = trim.velocity + sigma;
+    m.body_rate = trim.body_rate + omega;
+    return m;
+  }
+};
+
+}  // namespace
+
+int main() {
+  // ---- configuration, once (plain numbers) --------------------------------------------------
+  const auto body = MassPropertiesd::create(636.6, InertiaComponents<double>{9496, 55814, 63100, 0, -982, 0});
+  const Trim<double> trim{V3(500, 20, 2), V3(0.1, 0.1, 0.1)};  // F-16, Sec. VII.C
+  const DesignWeightsd weights{2, 1, 1, 1, 1};                 // γ = 2, every ρ = 1
+  // The paper's printed gains C̄σ = 0.0356, C̄ω = 0.0281 (Sec. VII.D.1) in physical units (Eq. 58):
+  // what `nlhinf design` prints as c_sigma, c_omega for data/scenarios/f16_velocity_body_rate.toml.
+  const ControlGains<double> gains{1138.003, 89060.72, 0.0};  // slug/s, slug·ft²/s
+  SaturationLimits<double> limits;
+  limits.force = V3(2.0e4, 2.0e4, 2.0e4);   // lbf
+  limits.moment = V3(5.0e4, 5.0e4, 5.0e4);  // ft·lbf
+  if (!body) return std::printf("mass properties refused: %s\n", describe(body.status)), 1;
+  const auto mode = VelocityBodyRateModed::create(body.value, trim, weights, gains);
+  if (!mode) return std::printf("mode refused: %s\n", describe(mode.status)), 1;
+  auto made = SampledVelocityBodyRateControllerd::create(mode.value, limits);
+  if (!made) return std::printf("controller refused: %s\n", describe(made.status)), 1;
+  SampledVelocityBodyRateControllerd& controller = made.value;
+
+  // ---- the fixed-rate loop --------------------------------------------------------------------
+  constexpr double rate = 100;  // Hz
+  constexpr double dt = 1 / rate;
+  constexpr long samples = 3000;  // 30 s
+  Plant plant{body.value, trim, V3(30, -10, 5), V3(0.05, -0.05, 0.02)};
+  const double start = std::hypot(plant.sigma.norm(), plant.omega.norm());
+  long saturated = 0, rejected = 0;
+  bool within_limits = true;
+  for (long k = 0; k < samples; ++k) {
+    Measurement<double> m = plant.measure();
+    if (k == 150) m.body_rate(1) = std::nan("");     // a sensor glitch at t = 1.5 s
+    const Command<double> u = controller.update(m);  // the flight-software call
+    if (u.status.any_saturated()) ++saturated;
+    if (u.status.rejected()) ++rejected;
+    within_limits = within_limits && (u.force.cwiseAbs().array() <= limits.force.array()).all() &&
+                    (u.moment.cwiseAbs().array() <= limits.moment.array()).all() && u.stacked().allFinite();
+    if (k % 500 == 0)
+      std::printf("t = %5.2f s  |sigma| = %10.4g ft/s  |omega| = %10.4g rad/s  status = 0x%02x\n", k * dt,
+                  plant.sigma.norm(), plant.omega.norm(), static_cast<unsigned>(u.status.bits));
+    plant.advance(u, dt, 4);  // the vehicle flies 10 ms with the held command
+  }
+  const double end = std::hypot(plant.sigma.norm(), plant.omega.norm());
+  std::printf("after %ld samples at %g Hz: |[sigma; omega]| %.4g -> %.4g, %ld saturated, %ld rejected\n", samples, rate,
+              start, end, saturated, rejected);
+
+  int failures = 0;
+  const auto expect = [&](bool ok, const char* what) {
+    std::printf("%-60s %s\n", what, ok ? "ok" : "WRONG");
+    failures += ok ? 0 : 1;
+  };
+  expect(end < 1e-3 * start, "the sampled loop converged (error down by 1000x)");
+  expect(within_limits, "every command finite and within its limits");
+  expect(saturated > 0, "the initial error saturated some axis");
+  expect(rejected == 1, "the NaN measurement was rejected, once");
+  return failures == 0 ? 0 : 1;
+}

@@ -1,0 +1,334 @@
+#pragma once
+/// @file
+/// The flight-software form of the control laws: a sampled-data controller for one mode. At each
+/// sample instant t_k = k/f_s it takes the measured state (velocity Σ, body rate Ω, attitude q),
+/// evaluates the mode's law (Eq. 31, 45, 48 and/or 52) on the deviations from the trim, clamps
+/// each axis to its saturation limit, and returns the force and moment commands with a status
+/// word. The command is meant to be held until the next sample (zero-order hold).
+///
+/// Real-time grade: Eigen only, fixed-size, noexcept, no heap, O(1) per sample (a handful of
+/// 3-vector operations, one square root when the quaternion must be rescaled). The laws are
+/// static (no controller state), so the sample rate does not enter the computation: it is the
+/// caller's loop rate. The paper's stability and L2-gain claims are for the continuous law with
+/// unbounded u; docs/simulation.md ("Sampled-data controller") shows what sampling and
+/// saturation do to them.
+///
+/// Commands are the feedback u = [u_σ; u_ω] of Eq. (14) about the trim: the trim force and moment
+/// (u_Ω0 = Ω0 × I_M Ω0 below Eq. 13, zero when Ω0 = 0) are the vehicle's, not the feedback's, and
+/// the limits bound u.
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "nlhinf/control/hover.hpp"
+#include "nlhinf/control/velocity_attitude.hpp"
+#include "nlhinf/control/velocity_body_rate.hpp"
+#include "nlhinf/core/attitude.hpp"
+#include "nlhinf/core/rigid_body.hpp"
+#include "nlhinf/core/status.hpp"
+#include "nlhinf/core/types.hpp"
+#include "nlhinf/detail/finite.hpp"
+
+namespace nlhinf {
+
+/// Per-axis bounds on the feedback command: |u_σ,i| ≤ force(i), |u_ω,i| ≤ moment(i), physical
+/// units (lbf or N, ft·lbf or N·m) in body axes. +∞ (the default) leaves an axis unlimited.
+template <class Scalar>
+struct SaturationLimits {
+  Vector3<Scalar> force = Vector3<Scalar>::Constant(std::numeric_limits<Scalar>::infinity());   ///< X, Y, Z
+  Vector3<Scalar> moment = Vector3<Scalar>::Constant(std::numeric_limits<Scalar>::infinity());  ///< L, M, N
+
+  /// No limit on any axis.
+  [[nodiscard]] static SaturationLimits unlimited() noexcept { return SaturationLimits{}; }
+  /// True when no axis has a finite limit.
+  [[nodiscard]] bool is_unlimited() const noexcept {
+    const Scalar inf = std::numeric_limits<Scalar>::infinity();
+    return (force.array() == inf).all() && (moment.array() == inf).all();
+  }
+  /// ok, non_finite_input (a NaN or −∞) or non_positive_limit (a limit ≤ 0).
+  [[nodiscard]] Status validate() const noexcept {
+    const Scalar inf = std::numeric_limits<Scalar>::infinity();
+    Status s = Status::ok;
+    for (int i = 0; i < 6; ++i) {
+      const Scalar l = i < 3 ? force(i) : moment(i - 3);
+      if (l != l || l == -inf) return Status::non_finite_input;
+      if (!(l > Scalar(0))) s = Status::non_positive_limit;
+    }
+    return s;
+  }
+};
+
+/// What the vehicle's sensors and estimator give the controller at a sample instant, total
+/// (not deviation) quantities in body axes, physical units.
+template <class Scalar>
+struct Measurement {
+  Vector3<Scalar> velocity = Vector3<Scalar>::Zero();   ///< Σ (ft/s or m/s)
+  Vector3<Scalar> body_rate = Vector3<Scalar>::Zero();  ///< Ω (rad/s)
+  Quaternion<Scalar> attitude =
+      Quaternion<Scalar>(Scalar(1), Scalar(0), Scalar(0), Scalar(0));  ///< q = [η, ε] (ERRATA 7)
+};
+
+/// The status word of one sample: a bit mask (0 = a clean sample).
+///
+///   bit   meaning
+///   0-2   the force command was clamped on X, Y, Z
+///   3-5   the moment command was clamped on L, M, N
+///   6     input rejected: a measurement the mode uses was NaN/∞, its quaternion had zero norm,
+///         or the law's command overflowed; the previous command is returned (zero before the
+///         first accepted sample) and no saturation bit is set
+///   7     the quaternion's norm was off by more than √ε (|‖q‖² − 1| > √ε): q was rescaled to
+///         unit norm before use (the estimator is drifting)
+///
+/// Bits 0-5 follow the order of u = [u_σ; u_ω]: bit i is axis i of the command.
+struct ControllerStatus {
+  std::uint32_t bits = 0;
+
+  static constexpr std::uint32_t saturated_force_x = 1u << 0;
+  static constexpr std::uint32_t saturated_force_y = 1u << 1;
+  static constexpr std::uint32_t saturated_force_z = 1u << 2;
+  static constexpr std::uint32_t saturated_moment_l = 1u << 3;
+  static constexpr std::uint32_t saturated_moment_m = 1u << 4;
+  static constexpr std::uint32_t saturated_moment_n = 1u << 5;
+  static constexpr std::uint32_t saturated_force = 0x07u;   ///< any force axis
+  static constexpr std::uint32_t saturated_moment = 0x38u;  ///< any moment axis
+  static constexpr std::uint32_t saturated_any = 0x3Fu;     ///< any axis
+  static constexpr std::uint32_t input_rejected = 1u << 6;
+  static constexpr std::uint32_t attitude_renormalized = 1u << 7;
+
+  /// No bit set: the law's command, unclamped, from a clean measurement.
+  [[nodiscard]] constexpr bool clean() const noexcept { return bits == 0; }
+  /// Axis i (0-5, the order of u) was clamped.
+  [[nodiscard]] constexpr bool saturated(int axis) const noexcept { return (bits >> axis) & 1u; }
+  /// Some axis was clamped.
+  [[nodiscard]] constexpr bool any_saturated() const noexcept { return (bits & saturated_any) != 0; }
+  /// The measurement was rejected (the previous command was returned).
+  [[nodiscard]] constexpr bool rejected() const noexcept { return (bits & input_rejected) != 0; }
+  /// The quaternion was rescaled.
+  [[nodiscard]] constexpr bool renormalized() const noexcept { return (bits & attitude_renormalized) != 0; }
+};
+
+/// Force and moment commands of one sample, physical units, body axes, always finite.
+template <class Scalar>
+struct Command {
+  Vector3<Scalar> force = Vector3<Scalar>::Zero();   ///< u_σ (lbf or N)
+  Vector3<Scalar> moment = Vector3<Scalar>::Zero();  ///< u_ω (ft·lbf or N·m)
+  ControllerStatus status;
+
+  /// u = [u_σ; u_ω].
+  [[nodiscard]] Vector6<Scalar> stacked() const noexcept {
+    Vector6<Scalar> u;
+    u.template head<3>() = force;
+    u.template tail<3>() = moment;
+    return u;
+  }
+};
+
+namespace detail {
+/// How a sampled controller evaluates each mode's law on a measurement. One specialization per
+/// mode: Scalar; uses_attitude (q is read, checked and rescaled); trim(mode); law(mode, σ, ω, q).
+template <class Mode>
+struct SampledLaw;
+
+template <class S>
+struct SampledLaw<VelocityBodyRateMode<S>> {
+  using Scalar = S;
+  static constexpr bool uses_attitude = false;
+  static Trim<S> trim(const VelocityBodyRateMode<S>& m) noexcept { return m.trim(); }
+  /// Eq. (31).
+  static Vector6<S> law(const VelocityBodyRateMode<S>& m, const Vector3<S>& sigma, const Vector3<S>& omega,
+                        const Quaternion<S>&) noexcept {
+    Vector6<S> x;
+    x.template head<3>() = sigma;
+    x.template tail<3>() = omega;
+    return m.control(x);
+  }
+};
+
+template <class S>
+struct SampledLaw<VelocityAttitudeMode<S>> {
+  using Scalar = S;
+  static constexpr bool uses_attitude = true;
+  static Trim<S> trim(const VelocityAttitudeMode<S>& m) noexcept { return m.trim(); }
+  /// Eq. (45).
+  static Vector6<S> law(const VelocityAttitudeMode<S>& m, const Vector3<S>& sigma, const Vector3<S>& omega,
+                        const Quaternion<S>& q) noexcept {
+    return m.control(make_attitude_state(sigma, q, omega));
+  }
+};
+
+template <class S>
+struct SampledLaw<HoverMode<S>> {
+  using Scalar = S;
+  static constexpr bool uses_attitude = true;
+  static Trim<S> trim(const HoverMode<S>&) noexcept { return Trim<S>{}; }  // Σ0 = Ω0 = 0 (Sec. III.C)
+  /// [Eq. (52); Eq. (48)].
+  static Vector6<S> law(const HoverMode<S>& m, const Vector3<S>& sigma, const Vector3<S>& omega,
+                        const Quaternion<S>& q) noexcept {
+    return m.control(make_attitude_state(sigma, q, omega));
+  }
+};
+
+template <class S>
+struct SampledLaw<HoverVelocityLoop<S>> {
+  using Scalar = S;
+  static constexpr bool uses_attitude = false;
+  static Trim<S> trim(const HoverVelocityLoop<S>&) noexcept { return Trim<S>{}; }
+  /// [Eq. (52); 0]: the hover velocity loop alone (Fig. 7), no moment command.
+  static Vector6<S> law(const HoverVelocityLoop<S>& m, const Vector3<S>& sigma, const Vector3<S>&,
+                        const Quaternion<S>&) noexcept {
+    Vector6<S> u;
+    u.template head<3>() = m.control(sigma);
+    u.template tail<3>().setZero();
+    return u;
+  }
+};
+
+template <class S>
+struct SampledLaw<HoverAttitudeLoop<S>> {
+  using Scalar = S;
+  static constexpr bool uses_attitude = true;
+  static Trim<S> trim(const HoverAttitudeLoop<S>&) noexcept { return Trim<S>{}; }
+  /// [0; Eq. (48)]: the hover attitude loop alone, no force command.
+  static Vector6<S> law(const HoverAttitudeLoop<S>& m, const Vector3<S>&, const Vector3<S>& omega,
+                        const Quaternion<S>& q) noexcept {
+    Vector6<S> u;
+    u.template head<3>().setZero();
+    u.template tail<3>() = m.control(HoverAttitudeLoop<S>::make_state(q, omega));
+    return u;
+  }
+};
+}  // namespace detail
+
+/// The sampled-data controller of one mode (VelocityBodyRateMode, VelocityAttitudeMode,
+/// HoverMode, HoverVelocityLoop or HoverAttitudeLoop), with optional per-axis saturation.
+///
+/// Typical use, at a fixed rate (examples/sampled_controller/main.cpp):
+/// @code
+///   auto c = SampledVelocityAttitudeControllerd::create(mode, limits);  // once, off the loop
+///   for (;;) {                                                          // every 1/f_s seconds
+///     const Command<double> u = c.value.update(read_sensors());
+///     write_actuators(u.force, u.moment);  // held until the next sample
+///   }
+/// @endcode
+template <class Mode>
+class SampledController {
+ public:
+  using Law = detail::SampledLaw<Mode>;
+  using Scalar = typename Law::Scalar;
+  using ModeType = Mode;
+  static constexpr bool uses_attitude = Law::uses_attitude;
+
+  SampledController() noexcept = default;
+
+  /// `mode` from its own create() (gains, weights, trim validated there); `limits` each > 0
+  /// (+∞ = unlimited). Refuses non-positive (non_positive_limit) or NaN (non_finite_input) limits.
+  [[nodiscard]] static Result<SampledController> create(const Mode& mode,
+                                                        const SaturationLimits<Scalar>& limits = {}) noexcept {
+    Result<SampledController> r;
+    r.status = limits.validate();
+    if (r.status != Status::ok) return r;
+    r.value.mode_ = mode;
+    r.value.trim_ = Law::trim(mode);
+    r.value.limits_ = limits;
+    return r;
+  }
+
+  [[nodiscard]] const Mode& mode() const noexcept { return mode_; }
+  [[nodiscard]] const Trim<Scalar>& trim() const noexcept { return trim_; }
+  [[nodiscard]] const SaturationLimits<Scalar>& limits() const noexcept { return limits_; }
+
+  /// One sample: the command for measurement m, which becomes last(). On a rejected measurement
+  /// the previous command is returned again (status: input_rejected only).
+  Command<Scalar> update(const Measurement<Scalar>& m) noexcept {
+    const Command<Scalar> c = compute(m, last_);
+    last_ = c;
+    rejections_ = c.status.rejected() ? rejections_ + 1 : 0;
+    return c;
+  }
+
+  /// The command for measurement m without changing the controller: `previous` is what a
+  /// rejected measurement returns (with status input_rejected).
+  [[nodiscard]] Command<Scalar> compute(const Measurement<Scalar>& m, const Command<Scalar>& previous) const noexcept {
+    Command<Scalar> reject;
+    reject.force = previous.force;
+    reject.moment = previous.moment;
+    reject.status.bits = ControllerStatus::input_rejected;
+    if (!detail::all_finite(m.velocity) || !detail::all_finite(m.body_rate)) return reject;
+
+    std::uint32_t bits = 0;
+    Quaternion<Scalar> q = m.attitude;
+    if constexpr (uses_attitude) {
+      if (!detail::all_finite(q)) return reject;
+      using std::abs;
+      using std::sqrt;
+      const Scalar n2 = q.squaredNorm();
+      if (!(n2 > Scalar(0))) return reject;
+      if (abs(n2 - Scalar(1)) > sqrt(std::numeric_limits<Scalar>::epsilon())) {
+        q /= sqrt(n2);
+        bits |= ControllerStatus::attitude_renormalized;
+      }
+    }
+    // Deviations from the trim (Sec. III): σ = Σ − Σ0, ω = Ω − Ω0.
+    const Vector3<Scalar> sigma = m.velocity - trim_.velocity;
+    const Vector3<Scalar> omega = m.body_rate - trim_.body_rate;
+    Vector6<Scalar> u = Law::law(mode_, sigma, omega, q);
+    if (!detail::all_finite(u)) return reject;  // overflow: never hand on ∞
+    for (int i = 0; i < 6; ++i) {
+      const Scalar limit = i < 3 ? limits_.force(i) : limits_.moment(i - 3);
+      if (u(i) > limit) {
+        u(i) = limit;
+        bits |= 1u << i;
+      } else if (u(i) < -limit) {
+        u(i) = -limit;
+        bits |= 1u << i;
+      }
+    }
+    Command<Scalar> c;
+    c.force = u.template head<3>();
+    c.moment = u.template tail<3>();
+    c.status.bits = bits;
+    return c;
+  }
+
+  /// The command of the last update() (zero, status clean, before the first).
+  [[nodiscard]] const Command<Scalar>& last() const noexcept { return last_; }
+  /// Consecutive rejected samples up to now (0 after an accepted one): a supervisor's trigger.
+  [[nodiscard]] std::uint32_t consecutive_rejections() const noexcept { return rejections_; }
+  /// Forgets the last command (back to zero) and the rejection count.
+  void reset() noexcept {
+    last_ = Command<Scalar>{};
+    rejections_ = 0;
+  }
+
+ private:
+  Mode mode_;
+  Trim<Scalar> trim_;
+  SaturationLimits<Scalar> limits_;
+  Command<Scalar> last_;
+  std::uint32_t rejections_ = 0;
+};
+
+template <class Scalar>
+using SampledVelocityBodyRateController = SampledController<VelocityBodyRateMode<Scalar>>;
+template <class Scalar>
+using SampledVelocityAttitudeController = SampledController<VelocityAttitudeMode<Scalar>>;
+template <class Scalar>
+using SampledHoverController = SampledController<HoverMode<Scalar>>;
+template <class Scalar>
+using SampledHoverVelocityController = SampledController<HoverVelocityLoop<Scalar>>;
+template <class Scalar>
+using SampledHoverAttitudeController = SampledController<HoverAttitudeLoop<Scalar>>;
+
+using SampledVelocityBodyRateControllerd = SampledVelocityBodyRateController<double>;
+using SampledVelocityBodyRateControllerf = SampledVelocityBodyRateController<float>;
+using SampledVelocityAttitudeControllerd = SampledVelocityAttitudeController<double>;
+using SampledVelocityAttitudeControllerf = SampledVelocityAttitudeController<float>;
+using SampledHoverControllerd = SampledHoverController<double>;
+using SampledHoverControllerf = SampledHoverController<float>;
+using SampledHoverVelocityControllerd = SampledHoverVelocityController<double>;
+using SampledHoverVelocityControllerf = SampledHoverVelocityController<float>;
+using SampledHoverAttitudeControllerd = SampledHoverAttitudeController<double>;
+using SampledHoverAttitudeControllerf = SampledHoverAttitudeController<float>;
+
+}  // namespace nlhinf

@@ -1,0 +1,192 @@
+#pragma once
+/// @file
+/// The closed loop with the flight-software controller in it: a sim::ClosedLoop whose control is
+/// computed by a SampledController (control/sampled_controller.hpp) from the state at each sample
+/// instant t_k = k/f_s and held (zero-order hold) until t_{k+1}, with the controller's per-axis
+/// saturation. Real-time grade like closed_loop.hpp (Eigen and nlhinf only, noexcept, no heap).
+///
+/// State: the ClosedLoop's state x_c (layout of closed_loop.hpp, size `continuous_size`) followed by
+///
+///   index                  content
+///   command_index + 0-5    the held command u = [u_σ; u_ω] (physical), constant between samples
+///   counter_index + 0      samples taken (the controller's update count)
+///   counter_index + 1      samples with at least one saturated axis
+///   counter_index + 2      samples whose measurement the controller rejected
+///
+/// all with zero derivative, so any integrator carries them unchanged between samples; only
+/// hold(x) (called by sim::simulate at every sample instant) changes them. Between samples the
+/// plant is Eq. (14) with the held u: dx_c/dt = f_open(x_c, n) + [u_σ/m_s; I_M⁻¹u_ω; 0; ...],
+/// f_open the ClosedLoop's right-hand side at u = 0, and the ∫z̄ᵀz̄ integral gets ρu²ūᵀū of the
+/// held ū (ERRATA 14), so every metric of the continuous loop is defined the same way.
+///
+/// sim::simulate restarts its integrator at the union of noise-hold and sample boundaries;
+/// exponential_rk4 (which linearizes a ClosedLoop about the trim with the law inside) refuses
+/// this loop.
+
+#include <cmath>
+#include <limits>
+
+#include "nlhinf/control/sampled_controller.hpp"
+#include "nlhinf/sim/closed_loop.hpp"
+
+namespace nlhinf::sim {
+
+/// Sample counts of a sampled-loop state.
+struct SampleCounts {
+  double samples = 0;    ///< controller updates
+  double saturated = 0;  ///< updates with at least one clamped axis
+  double rejected = 0;   ///< updates whose measurement was rejected
+};
+
+/// `Law` is one of closed_loop.hpp's mode laws (it has `Mode`); the controller is
+/// SampledController<Law::Mode>.
+template <class Law, class Gust>
+class SampledLoop {
+ public:
+  using Continuous = ClosedLoop<Law, Gust>;
+  using Scalar = typename Continuous::Scalar;
+  using LawType = Law;
+  using GustType = Gust;
+  using Controller = SampledController<typename Law::Mode>;
+  static constexpr bool is_sampled = true;  ///< sim::simulate: call hold(x) at t_k = k/sample_rate()
+  static constexpr int attitude_size = Continuous::attitude_size;
+  static constexpr int continuous_size = Continuous::size;
+  static constexpr int command_index = continuous_size;
+  static constexpr int counter_index = continuous_size + 6;
+  static constexpr int size = continuous_size + 9;
+  using State = Vector<Scalar, size>;
+  using Noise = typename Continuous::Noise;
+  using Sample = LoopSample<Scalar>;
+
+  SampledLoop() noexcept = default;
+
+  /// `loop` the continuous loop (vehicle, trim, law, gust model, normalization); `controller`
+  /// the sampled law that replaces loop's law (normally built from loop.law().mode()); sample
+  /// rate f_s > 0 (Hz).
+  SampledLoop(const Continuous& loop, const Controller& controller, Scalar sample_rate) noexcept
+      : open_(loop.uncontrolled()), controller_(controller), sample_rate_(sample_rate) {
+    const Normalization<Scalar>& n = loop.normalization();
+    inverse_time_ = Scalar(1) / n.time();
+    inverse_force_ = Scalar(1) / n.force();
+    inverse_moment_ = Scalar(1) / n.moment();
+    rho_u_squared_ = loop.law().weights().rho_u * loop.law().weights().rho_u;
+    inverse_mass_ = Scalar(1) / loop.body().mass();
+  }
+
+  [[nodiscard]] Scalar sample_rate() const noexcept { return sample_rate_; }
+  [[nodiscard]] const Controller& controller() const noexcept { return controller_; }
+  [[nodiscard]] const MassProperties<Scalar>& body() const noexcept { return open_.body(); }
+  [[nodiscard]] const Trim<Scalar>& trim() const noexcept { return open_.trim(); }
+  [[nodiscard]] const Law& law() const noexcept { return open_.law(); }
+  [[nodiscard]] const Law& normalized_law() const noexcept { return open_.normalized_law(); }
+  [[nodiscard]] const Normalization<Scalar>& normalization() const noexcept { return open_.normalization(); }
+  [[nodiscard]] const Gust& gust() const noexcept { return open_.gust(); }
+  /// False for the open-loop twin (every sample holds u = 0).
+  [[nodiscard]] bool controlled() const noexcept { return controlled_; }
+
+  /// The same loop with u = 0 at every sample.
+  [[nodiscard]] SampledLoop uncontrolled() const noexcept {
+    SampledLoop twin = *this;
+    twin.controlled_ = false;
+    return twin;
+  }
+
+  /// x(0) as the continuous loop's, held command and counters zero (sim::simulate takes the first
+  /// sample at t = 0 before the first output).
+  [[nodiscard]] State initial_state(const Vector3<Scalar>& sigma, const Vector3<Scalar>& omega,
+                                    const Quaternion<Scalar>& q) const noexcept {
+    State x = State::Zero();
+    x.template head<continuous_size>() = open_.initial_state(sigma, omega, q);
+    return x;
+  }
+
+  /// The continuous loop's part of x.
+  [[nodiscard]] static typename Continuous::State continuous_state(const State& x) noexcept {
+    return x.template head<continuous_size>();
+  }
+  [[nodiscard]] static Quaternion<Scalar> attitude(const State& x) noexcept {
+    return Continuous::attitude(continuous_state(x));
+  }
+  static void normalize_attitude(State& x) noexcept {
+    typename Continuous::State xc = continuous_state(x);
+    Continuous::normalize_attitude(xc);
+    x.template head<continuous_size>() = xc;
+  }
+
+  /// What the sensors read at x: Σ = Σ0 + σ, Ω = Ω0 + ω, q.
+  [[nodiscard]] Measurement<Scalar> measurement(const State& x) const noexcept {
+    Measurement<Scalar> m;
+    m.velocity = trim().velocity + x.template segment<3>(Continuous::sigma_index);
+    m.body_rate = trim().body_rate + x.template segment<3>(Continuous::omega_index);
+    m.attitude = attitude(x);
+    return m;
+  }
+
+  /// The sample at this instant: the controller's command from measurement(x) replaces the held
+  /// one (the previous held command is what a rejected measurement keeps), counters updated.
+  /// Returns the controller's status word (clean for the open-loop twin).
+  ControllerStatus hold(State& x) const noexcept {
+    Command<Scalar> previous;
+    previous.force = x.template segment<3>(command_index);
+    previous.moment = x.template segment<3>(command_index + 3);
+    Command<Scalar> c;  // zero, clean: the twin
+    if (controlled_) c = controller_.compute(measurement(x), previous);
+    x.template segment<3>(command_index) = c.force;
+    x.template segment<3>(command_index + 3) = c.moment;
+    x(counter_index + 0) += Scalar(1);
+    if (c.status.any_saturated()) x(counter_index + 1) += Scalar(1);
+    if (c.status.rejected()) x(counter_index + 2) += Scalar(1);
+    return c.status;
+  }
+
+  /// The held command u at x.
+  [[nodiscard]] static Vector6<Scalar> control(const State& x) noexcept { return x.template segment<6>(command_index); }
+
+  /// Sample counts at x.
+  [[nodiscard]] static SampleCounts counts(const State& x) noexcept {
+    return SampleCounts{double(x(counter_index)), double(x(counter_index + 1)), double(x(counter_index + 2))};
+  }
+
+  [[nodiscard]] Vector6<Scalar> disturbance(const State& x) const noexcept {
+    return open_.disturbance(continuous_state(x));
+  }
+
+  /// ẋ with the command held: Eq. (14) with u + d (the ClosedLoop's at u = 0, plus B u).
+  [[nodiscard]] State derivative(const State& x, const Noise& n) const noexcept {
+    const Vector6<Scalar> u = control(x);
+    State dx;
+    dx.template head<continuous_size>() = open_.derivative(continuous_state(x), n);
+    dx.template segment<3>(Continuous::sigma_index) += u.template head<3>() * inverse_mass_;  // Eq. (14), u_σ/m_s
+    dx.template segment<3>(Continuous::omega_index) +=
+        body().inertia_inverse().lazyProduct(Vector3<Scalar>(u.template tail<3>()));  // Eq. (14), I_M⁻¹u_ω
+    const Scalar u_bar_squared =
+        (u.template head<3>() * inverse_force_).squaredNorm() + (u.template tail<3>() * inverse_moment_).squaredNorm();
+    dx(Continuous::quadrature_index + 2) += rho_u_squared_ * u_bar_squared * inverse_time_;  // z̄ = [h̄1; ρu ū]
+    dx.template tail<9>().setZero();
+    return dx;
+  }
+
+  [[nodiscard]] PerformanceSample<Scalar> performance(const State& x) const noexcept {
+    return open_.performance(continuous_state(x));
+  }
+
+  /// The loop at x, as ClosedLoop::sample, with the held command as u.
+  [[nodiscard]] Sample sample(const State& x) const noexcept {
+    Sample s = open_.sample(continuous_state(x));
+    s.control = control(x);
+    return s;
+  }
+
+ private:
+  Continuous open_;  // the loop at u = 0: the held command is added in derivative()
+  Controller controller_;
+  Scalar sample_rate_ = Scalar(100);
+  bool controlled_ = true;
+  Scalar inverse_time_ = Scalar(1);
+  Scalar inverse_force_ = Scalar(1);
+  Scalar inverse_moment_ = Scalar(1);
+  Scalar rho_u_squared_ = Scalar(1);
+  Scalar inverse_mass_ = Scalar(1);
+};
+
+}  // namespace nlhinf::sim
