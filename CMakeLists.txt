@@ -19,6 +19,7 @@ option(NLHINF_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (in-tree tar
 option(NLHINF_BUILD_SIM "Build nlhinf::sim: closed-loop simulation (SUNDIALS CVODE)" ON)
 option(NLHINF_BUILD_DESIGN "Build nlhinf::design: gain design with NLopt" ON)
 option(NLHINF_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" OFF)
+option(NLHINF_LINT "Add the clang-format and clang-tidy checks to ctest (label lint; on in the clang preset)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
@@ -63,6 +64,15 @@ endif()
 # Warnings for in-tree targets; never exported to consumers.
 include(NlhinfWarnings)
 
+# libFuzzer targets (fuzz/): on by default when the compiler links -fsanitize=fuzzer (clang with
+# libclang-rt-14-dev on Debian 12) and both the tool and the tests are built.
+include(NlhinfFuzzing)
+option(NLHINF_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang)" ${NLHINF_FUZZING_SUPPORTED})
+if(NLHINF_BUILD_FUZZERS AND NOT NLHINF_FUZZING_SUPPORTED)
+  message(FATAL_ERROR "NLHINF_BUILD_FUZZERS needs a compiler that links -fsanitize=fuzzer,address,undefined "
+                      "(clang; on Debian 12: apt-get install libclang-rt-14-dev)")
+endif()
+
 if(NLHINF_BUILD_APPS)
   add_subdirectory(apps/nlhinf)
 endif()
@@ -70,6 +80,10 @@ endif()
 if(NLHINF_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(NLHINF_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 if(NLHINF_BUILD_BENCHMARKS)

@@ -30,6 +30,9 @@ if(NLHINF_BUILD_APPS)
   add_subdirectory(sweep)
 endif()
 add_subdirectory(package)
+if(NLHINF_LINT)
+  add_subdirectory(lint)
+endif()
 
 # The README's embedding example, extracted from README.md at configure time, compiled with the
 # project's warnings and run: the documentation cannot drift from the API.

@@ -34,7 +34,12 @@ set_tests_properties("no_exceptions: every mode runs when built with -fno-except
 # another module defines (v.cross(w): Geometry, m.inverse(): LU) compiles without that module and
 # fails only as an undefined reference, and one program per header keeps another TU's copy of the
 # same instantiation from hiding it. Part of the build: a header that is not self-contained breaks
-# it. The umbrella header is compiled alone once more with -fno-exceptions -fno-rtti.
+# it. The core's headers (all but sim/ and design/) are compiled with -fno-exceptions -fno-rtti;
+# the umbrella header is compiled alone once more with them.
+# Compile-time proofs: the builds that check them are dev and clang; the sanitizer build (asan
+# preset) leaves them out, as they execute nothing a sanitizer could check (13 % of its build).
+option(NLHINF_HEADER_PROOFS "Build the one-program-per-header self-containment proofs" ON)
+if(NLHINF_HEADER_PROOFS)
 file(GLOB_RECURSE nlhinf_public_headers CONFIGURE_DEPENDS RELATIVE "${PROJECT_SOURCE_DIR}/include"
      "${PROJECT_SOURCE_DIR}/include/nlhinf/*.hpp")
 set(self_contained_dir "${CMAKE_CURRENT_BINARY_DIR}/self_contained")
@@ -81,6 +86,12 @@ foreach(header IN LISTS nlhinf_public_headers)
     endif()
   endif()
   nlhinf_header_program(${name} "${header}" "${use}" ${libraries})
+  # The Eigen-only core is for flight software: each of its headers also compiles, instantiates
+  # and links alone without exceptions or RTTI (sim/ and design/ wrap SUNDIALS and NLopt, which
+  # need neither flag but are not real-time code).
+  if(libraries STREQUAL "nlhinf::nlhinf")
+    target_compile_options(${name} PRIVATE -fno-exceptions -fno-rtti)
+  endif()
 endforeach()
 if(headers_skipped)
   message(STATUS "nlhinf: self-containment skips (component not built): ${headers_skipped}")
@@ -92,6 +103,7 @@ endif()
 
 nlhinf_header_program(nlhinf_header_umbrella_no_exceptions nlhinf/nlhinf.hpp "" nlhinf::nlhinf)
 target_compile_options(nlhinf_header_umbrella_no_exceptions PRIVATE -fno-exceptions -fno-rtti)
+endif()
 
 # ---- 4. Eigen only: the real-time headers include nothing but Eigen, std and themselves --------
 set(test_name "headers: the real-time ones include only Eigen and the standard library (no heap, exception or I/O headers)")

@@ -164,7 +164,7 @@ class CvodeIntegrator {
   /// Steps until t_stop and writes x(t_stop) into x.
   [[nodiscard]] CvodeReport advance(double t_stop, State& x) noexcept {
     for (;;) {
-      const CvodeReport r = step(t_stop);
+      CvodeReport r = step(t_stop);  // not const: returned by (automatic) move, it holds a string
       if (!r.ok()) return r;
       if (r.flag == CV_TSTOP_RETURN || r.time >= t_stop) {
         state(x);

@@ -96,11 +96,11 @@ inline double group_spread(GroupEvaluator& ev, const double* p, double unit) noe
 // two decades (C̄σ ≈ 6, C̄ω ≈ 90).
 
 struct MinEnergyData {
-  GroupEvaluator* evaluator;
+  GroupEvaluator* evaluator = nullptr;
   Box box;                  ///< on p
-  double beta;
-  double unit;              ///< r0
-  double spread;
+  double beta = 0;
+  double unit = 0;          ///< r0
+  double spread = 0;
   bool have_best = false;   ///< best point seen with max g ≤ β (NLopt's returned x may be worse)
   double best_norm2 = std::numeric_limits<double>::infinity();
   double best[3] = {0, 0, 0};  ///< p
@@ -151,11 +151,11 @@ inline void min_energy_constraints(unsigned m, double* result, unsigned n, const
 // (t = t0 + spread · y is the epigraph variable, t0 the start's λmax.)
 
 struct MaxConvergenceData {
-  GroupEvaluator* evaluator;
-  Box box;        ///< on p
-  double unit;    ///< E
-  double offset;  ///< t0
-  double spread;
+  GroupEvaluator* evaluator = nullptr;
+  Box box;              ///< on p
+  double unit = 0;      ///< E
+  double offset = 0;    ///< t0
+  double spread = 0;
 };
 
 inline double max_convergence_objective(unsigned n, const double* x, double* grad, void*) {
