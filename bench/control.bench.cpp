@@ -59,8 +59,12 @@ void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return count
 void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return counted_new(n, kPlain); }
 void* operator new(std::size_t n, std::align_val_t a) { return counted_new_or_throw(n, std::size_t(a)); }
 void* operator new[](std::size_t n, std::align_val_t a) { return counted_new_or_throw(n, std::size_t(a)); }
-void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept { return counted_new(n, std::size_t(a)); }
-void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept { return counted_new(n, std::size_t(a)); }
+void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
+  return counted_new(n, std::size_t(a));
+}
+void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
+  return counted_new(n, std::size_t(a));
+}
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
@@ -124,7 +128,8 @@ class AllocationWatch {
     const long news = g_new_calls.load(std::memory_order_relaxed) - new0_;
     const long mallocs = g_malloc_calls.load(std::memory_order_relaxed) - malloc0_;
     state.counters["allocations"] = benchmark::Counter(double(news), benchmark::Counter::kAvgIterations);
-    if (kCountsMalloc) state.counters["mallocs"] = benchmark::Counter(double(mallocs), benchmark::Counter::kAvgIterations);
+    if (kCountsMalloc)
+      state.counters["mallocs"] = benchmark::Counter(double(mallocs), benchmark::Counter::kAvgIterations);
   }
 
  private:
@@ -148,12 +153,14 @@ ModeData mode_data(DesignMode mode) {
   double reference_speed = 500;
   if (mode == DesignMode::velocity_body_rate || mode == DesignMode::velocity_attitude) {
     // F-16, paper Sec. VII.C (data/vehicles/f16.toml).
-    d.body = MassPropertiesd::create(636.6, InertiaComponents<double>{9496.0, 55814.0, 63100.0, 0.0, -982.0, 0.0}).value;
+    d.body =
+        MassPropertiesd::create(636.6, InertiaComponents<double>{9496.0, 55814.0, 63100.0, 0.0, -982.0, 0.0}).value;
     d.trim.velocity << 500, 20, 2;
     if (mode == DesignMode::velocity_body_rate) d.trim.body_rate << 0.1, 0.1, 0.1;
   } else {
     // Lynx, paper Fig. 7 text (data/vehicles/lynx.toml), hover trim.
-    d.body = MassPropertiesd::create(295.6, InertiaComponents<double>{2041.1, 10256.42, 9005.61, 0.0, -1500.9, 0.0}).value;
+    d.body =
+        MassPropertiesd::create(295.6, InertiaComponents<double>{2041.1, 10256.42, 9005.61, 0.0, -1500.9, 0.0}).value;
     reference_speed = 715;
   }
   const DesignProblem p = normalized_design_problem(mode, d.body, d.trim, d.weights, reference_speed).value;

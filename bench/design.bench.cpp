@@ -34,7 +34,8 @@ DesignProblem problem_for(DesignMode mode) {
       trim.velocity << 500, 20, 2;
       return normalized_design_problem(mode, f16(), trim, DesignWeightsd{}, 500).value;
     case DesignMode::hover:
-    case DesignMode::hover_velocity_only: return normalized_design_problem(mode, lynx(), trim, DesignWeightsd{}, 715).value;
+    case DesignMode::hover_velocity_only:
+      return normalized_design_problem(mode, lynx(), trim, DesignWeightsd{}, 715).value;
   }
   return {};
 }
@@ -102,8 +103,9 @@ void BM_certify_only(benchmark::State& state) {
   state.SetLabel(name_of(p.mode));
 }
 
-constexpr int kModes[] = {static_cast<int>(DesignMode::velocity_body_rate), static_cast<int>(DesignMode::velocity_attitude),
-                          static_cast<int>(DesignMode::hover), static_cast<int>(DesignMode::hover_velocity_only)};
+constexpr int kModes[] = {static_cast<int>(DesignMode::velocity_body_rate),
+                          static_cast<int>(DesignMode::velocity_attitude), static_cast<int>(DesignMode::hover),
+                          static_cast<int>(DesignMode::hover_velocity_only)};
 
 void modes(benchmark::internal::Benchmark* b) {
   for (int m : kModes) b->Arg(m);

@@ -95,8 +95,7 @@ BENCHMARK_TEMPLATE(gauss_markov_hold, float);
 template <class S>
 void eq56_disturbance(benchmark::State& state) {
   const MassProperties<S> body =
-      MassProperties<S>::create(S(636.6), InertiaComponents<S>{S(9496), S(55814), S(63100), S(0), S(-982), S(0)})
-          .value;
+      MassProperties<S>::create(S(636.6), InertiaComponents<S>{S(9496), S(55814), S(63100), S(0), S(-982), S(0)}).value;
   const Trim<S> trim{Vector3<S>(S(500), S(20), S(2)), Vector3<S>(S(0.1), S(0.1), S(0.1))};
   Vector6<S> gust;
   gust << S(10), S(-5), S(3), S(0.01), S(-0.02), S(0.03);

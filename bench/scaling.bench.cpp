@@ -48,7 +48,11 @@ void BM_RunDuration(benchmark::State& state) {
 }
 BENCHMARK(BM_RunDuration)
     ->ArgName("seconds")
-    ->Arg(10)->Arg(30)->Arg(100)->Arg(300)->Arg(1000)
+    ->Arg(10)
+    ->Arg(30)
+    ->Arg(100)
+    ->Arg(300)
+    ->Arg(1000)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

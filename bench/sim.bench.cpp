@@ -26,7 +26,8 @@ using Loop = sim::ClosedLoop<sim::VelocityBodyRateLaw<double>, sim::DrydenGust<d
 std::string scenario_path() {
   const std::string here = __FILE__;
   const auto slash = here.rfind("/bench/");
-  return (slash == std::string::npos ? std::string(".") : here.substr(0, slash)) + "/data/scenarios/f16_gust_L1750.toml";
+  return (slash == std::string::npos ? std::string(".") : here.substr(0, slash)) +
+         "/data/scenarios/f16_gust_L1750.toml";
 }
 const std::string kScenario = scenario_path();
 
@@ -84,9 +85,8 @@ BENCHMARK(BM_F16DrydenRun60sWithoutTwin)->Unit(benchmark::kMillisecond);
 /// The same run with the paper's printed gains (C̄σ = 0.0356, C̄ω = 0.0281: not certified, but not
 /// stiff, so the default is 4 substeps per hold): what the budget was measured on.
 void BM_F16DrydenRun60sPrintedGains(benchmark::State& state) {
-  const cli::Scenario s = scenario({{"controller.design", "\"given\""},
-                                    {"controller.c_sigma", "0.0356"},
-                                    {"controller.c_omega", "0.0281"}});
+  const cli::Scenario s = scenario(
+      {{"controller.design", "\"given\""}, {"controller.c_sigma", "0.0356"}, {"controller.c_omega", "0.0281"}});
   cli::RunResult r;
   for (auto _ : state) {
     r = cli::compute_run(s, {}, state.range(0) != 0);
@@ -111,9 +111,9 @@ void fixed_step_run(benchmark::State& state, sim::Method method) {
   for (auto _ : state) {
     HeldNoiseSource<DrydenFilterd> source(1, 0, loop.gust().filter());
     auto x = loop.initial_state(Vector3<double>::Zero(), Vector3<double>::Zero(), identity_quaternion<double>());
-    r = sim::simulate(loop, x, o, [&] { return source.next(); }, [](double, const Loop::State& y) {
-      benchmark::DoNotOptimize(y.data());
-    });
+    r = sim::simulate(
+        loop, x, o, [&] { return source.next(); },
+        [](double, const Loop::State& y) { benchmark::DoNotOptimize(y.data()); });
   }
   state.counters["rhs_per_hold"] = double(r.statistics.rhs_evaluations) / double(r.statistics.holds);
 }
@@ -150,9 +150,9 @@ void BM_F16DrydenCvode(benchmark::State& state) {
   for (auto _ : state) {
     HeldNoiseSource<DrydenFilterd> source(1, 0, loop.gust().filter());
     auto x = loop.initial_state(Vector3<double>::Zero(), Vector3<double>::Zero(), identity_quaternion<double>());
-    r = sim::simulate(loop, x, o, [&] { return source.next(); }, [](double, const Loop::State& y) {
-      benchmark::DoNotOptimize(y.data());
-    });
+    r = sim::simulate(
+        loop, x, o, [&] { return source.next(); },
+        [](double, const Loop::State& y) { benchmark::DoNotOptimize(y.data()); });
   }
   state.SetLabel(state.range(0) == 0 ? "adams" : "bdf");
   state.counters["steps_per_hold"] = double(r.statistics.steps) / double(r.statistics.holds);

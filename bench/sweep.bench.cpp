@@ -32,14 +32,16 @@ void run_sweep(benchmark::State& state, const std::vector<cli::Override>& overri
     benchmark::DoNotOptimize(r.table.rows().data());
   }
   state.counters["points"] = static_cast<double>(points);
-  state.counters["points_per_s"] = benchmark::Counter(static_cast<double>(points), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["points_per_s"] =
+      benchmark::Counter(static_cast<double>(points), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 void Fig5Sweep(benchmark::State& state) { run_sweep(state, {}); }
 BENCHMARK(Fig5Sweep)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1)->Repetitions(3);
 
 void Fig5SweepTenPoints(benchmark::State& state) {
-  run_sweep(state, {{"sweep.values", "[100.0, 500.0, 1000.0, 1750.0, 2400.0]"}, {"sweep.seeds", "[1, 2]"},
+  run_sweep(state, {{"sweep.values", "[100.0, 500.0, 1000.0, 1750.0, 2400.0]"},
+                    {"sweep.seeds", "[1, 2]"},
                     {"sweep.designs", "[\"bounds\"]"}});
 }
 BENCHMARK(Fig5SweepTenPoints)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -85,15 +85,18 @@ int run(int argc, char** argv) {
   CLI::App* check = app.add_subcommand("check", "Validate a scenario only; prints \"ok\" or every problem found");
   add_common_options(*check, options, false);
   CLI::App* design = app.add_subcommand(
-      "design", "Design or analyse the gains: one CSV header and one row (mode, weights, gains, bounds, lambda_max, J)");
+      "design",
+      "Design or analyse the gains: one CSV header and one row (mode, weights, gains, bounds, lambda_max, J)");
   add_common_options(*design, options, true);
   CLI::App* run_command = app.add_subcommand(
-      "run", "Simulate the closed loop: the time-series CSV (t, states, controls, disturbances, gusts, h1, E); "
-             "a summary of metrics and integrator statistics on stderr");
+      "run",
+      "Simulate the closed loop: the time-series CSV (t, states, controls, disturbances, gusts, h1, E); "
+      "a summary of metrics and integrator statistics on stderr");
   add_common_options(*run_command, options, true);
   CLI::App* sweep = app.add_subcommand(
-      "sweep", "Run every combination of [sweep] values x seeds x designs: one CSV row of metrics per point "
-               "(rms h1, L2 gain, closed and open loop), in a stable order; a progress bar on stderr when it is a terminal");
+      "sweep",
+      "Run every combination of [sweep] values x seeds x designs: one CSV row of metrics per point "
+      "(rms h1, L2 gain, closed and open loop), in a stable order; a progress bar on stderr when it is a terminal");
   add_common_options(*sweep, options, true);
   unsigned jobs = 0;
   std::string shard;

@@ -40,8 +40,8 @@ TEST_CASE("design: the paper's printed F-16 gains give lambda_max_bar = +0.2674,
   CHECK(r.lambda_max_bar == Approx(0.2674).margin(5e-5));
   CHECK(r.lambda_max == Approx(1.07e7).epsilon(5e-3));
   CHECK(*r.bound_c_sigma_bar == Approx(0.8165).margin(5e-5));  // Eq. (30a)
-  CHECK(std::isinf(*r.bound_c_omega_bar));  // C_sigma_bar is below its bound: no C_omega works
-  CHECK(r.J == Approx(0.0454).margin(5e-5));  // J does reproduce the paper
+  CHECK(std::isinf(*r.bound_c_omega_bar));                     // C_sigma_bar is below its bound: no C_omega works
+  CHECK(r.J == Approx(0.0454).margin(5e-5));                   // J does reproduce the paper
   CHECK_FALSE(r.feasible);
   CHECK_FALSE(r.c_omega_eps_bar);
   CHECK_FALSE(r.c_eta);
@@ -55,10 +55,9 @@ TEST_CASE("design: physical and barred gains are related by Eq. (58)") {
   CHECK(*r.c_sigma == Approx(m * u0 / rg * 0.0356).epsilon(1e-14));
   CHECK(*r.c_omega == Approx(m * u0 * rg * 0.0281).epsilon(1e-14));
   // And back: the same gains given in physical units give the same row.
-  const DesignRow p = design_of("f16_velocity_body_rate.toml",
-                                {{"controller.gains", "\"physical\""},
-                                 {"controller.c_sigma", std::to_string(*r.c_sigma)},
-                                 {"controller.c_omega", std::to_string(*r.c_omega)}});
+  const DesignRow p = design_of("f16_velocity_body_rate.toml", {{"controller.gains", "\"physical\""},
+                                                                {"controller.c_sigma", std::to_string(*r.c_sigma)},
+                                                                {"controller.c_omega", std::to_string(*r.c_omega)}});
   CHECK(*p.c_sigma_bar == Approx(0.0356).epsilon(1e-6));
   CHECK(p.lambda_max == Approx(r.lambda_max).epsilon(1e-5));
 }
@@ -121,7 +120,9 @@ TEST_CASE("design bounds: each gain is margin x its analytic bound, C_sigma firs
   }
 }
 
-TEST_CASE("design: the F-16 attitude-mode bound of Eq. (43c) at C_omega_eps = its bound matches the ERRATA table (5.0435, 1.0196e6)") {
+TEST_CASE(
+    "design: the F-16 attitude-mode bound of Eq. (43c) at C_omega_eps = its bound matches the ERRATA table (5.0435, "
+    "1.0196e6)") {
   const Scenario s = load_scenario(kScenarios + "f16_velocity_attitude.toml");
   const nlhinf::DesignWeightsd& w = s.controller.weights;
   const double ce = nlhinf::VelocityAttitudeModed::c_omega_eps_bound(w);
@@ -143,7 +144,9 @@ TEST_CASE("design: the Lynx hover bounds at C_omega_eps = its bound match the ER
   CHECK(nlhinf::HoverAttitudeLoop<double>::c_omega_bound(s.vehicle.body, w, ce) == Approx(394.54).margin(5e-3));
 }
 
-TEST_CASE("design: open_loop is a scenario error naming controller.mode, an unmet max_convergence request keeps its best point (exit 4)") {
+TEST_CASE(
+    "design: open_loop is a scenario error naming controller.mode, an unmet max_convergence request keeps its best "
+    "point (exit 4)") {
   try {
     (void)design_of("f16_velocity_body_rate.toml", {{"controller.mode", "\"open_loop\""}});
     FAIL("designed open_loop");

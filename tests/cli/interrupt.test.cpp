@@ -124,7 +124,8 @@ void signal_once_written(const std::string& temporary) {
 
 }  // namespace
 
-TEST_CASE("write_output: SIGTERM or SIGINT while the temporary file exists removes it, and the process dies of that signal") {
+TEST_CASE(
+    "write_output: SIGTERM or SIGINT while the temporary file exists removes it, and the process dies of that signal") {
   for (const int sig : {SIGTERM, SIGINT}) {
     const fs::path dir = scratch("signal_" + std::to_string(sig));
     const std::string destination = (dir / "out.csv").string();
@@ -205,7 +206,7 @@ TEST_CASE("write_output: a write error (file size limit) is a file I/O error and
   const std::string destination = (dir / "out.csv").string();
   const Ending e = in_child([&] {
     std::signal(SIGXFSZ, SIG_IGN);  // write(2) then fails with EFBIG instead of killing the process
-    const struct rlimit limit{4096, 4096};
+    const struct rlimit limit { 4096, 4096 };
     if (::setrlimit(RLIMIT_FSIZE, &limit) != 0) return 3;
     try {
       write_output(destination, std::string(1 << 20, 'x'));
@@ -258,7 +259,9 @@ std::string slurp(const fs::path& p) {
 
 }  // namespace
 
-TEST_CASE("nlhinf run interrupted after 0.5 s by SIGINT or SIGTERM dies of the signal and leaves neither OUT nor a temporary file") {
+TEST_CASE(
+    "nlhinf run interrupted after 0.5 s by SIGINT or SIGTERM dies of the signal and leaves neither OUT nor a temporary "
+    "file") {
   // f16_gust_L1750 for 2000 s: seconds of work even in an optimized build, so the signal arrives
   // while it computes (or, on a fast machine, while it writes: the result must be the same).
   for (const int sig : {SIGINT, SIGTERM}) {

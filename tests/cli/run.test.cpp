@@ -53,13 +53,14 @@ TEST_CASE("run: the CSV has the 37 columns of CONTRACT.md, one row per output ti
   const RunResult r = compute_run(gust_scenario());
   std::string header;
   const auto rows = data_rows(r.csv, &header);
-  CHECK(header == "t,u,v,w,p,q,r,U,V,W,P,Q,R,eta,eps1,eps2,eps3,fx,fy,fz,l,m,n,dx,dy,dz,dl,dm,dn,gu,gv,gw,gp,gq,gr,h1,E");
+  CHECK(header ==
+        "t,u,v,w,p,q,r,U,V,W,P,Q,R,eta,eps1,eps2,eps3,fx,fy,fz,l,m,n,dx,dy,dz,dl,dm,dn,gu,gv,gw,gp,gq,gr,h1,E");
   REQUIRE(rows.size() == 51);
   CHECK(r.rows == 51);
   for (std::size_t i = 0; i < rows.size(); ++i) {
     REQUIRE(rows[i].size() == 37);
     CHECK(std::strtod(rows[i][0].c_str(), nullptr) == double(i) / 100);  // decimal times: 0.35, not 35 * 0.01
-    for (const std::string& f : rows[i]) CHECK_FALSE(f.empty());  // Dryden mode 1: every column applies
+    for (const std::string& f : rows[i]) CHECK_FALSE(f.empty());         // Dryden mode 1: every column applies
     // Totals are trim + deviation: U = 500 + u (Sec. III).
     CHECK(std::strtod(rows[i][7].c_str(), nullptr) == 500 + std::strtod(rows[i][1].c_str(), nullptr));
   }

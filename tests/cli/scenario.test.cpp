@@ -177,8 +177,8 @@ TEST_CASE("scenario: mode-specific requirements (Sec. III.B, III.C, design metho
   CHECK(mentions(hover, "controller.c_omega_eps", "required key is missing"));
   CHECK(mentions(problems(kInline, {{"controller.design", "\"bounds\""}}), "controller.margin", "required key"));
   CHECK(mentions(problems(kInline, {{"controller.design", "\"min_energy\""}}), "controller.beta", "required key"));
-  CHECK(mentions(problems(kInline, {{"controller.design", "\"max_convergence\""}}), "controller.energy",
-                 "required key"));
+  CHECK(
+      mentions(problems(kInline, {{"controller.design", "\"max_convergence\""}}), "controller.energy", "required key"));
   CHECK(mentions(problems(kInline, {{"controller.c_omega", "0"}}), "", "expected a number > 0 for mode"));
   // open_loop needs no weights or gains.
   const Scenario s = load_scenario_text(R"(schema = 1
@@ -210,7 +210,8 @@ TEST_CASE("scenario: the CONTRACT.md example scenario is valid and reads every s
 }
 
 TEST_CASE("scenario: sweep.values are checked against the swept key") {
-  const auto ds = problems(std::string(kInline) + "[sweep]\nparameter = \"gust.scale_length\"\nvalues = [1.0, -2.0, \"x\"]\n");
+  const auto ds =
+      problems(std::string(kInline) + "[sweep]\nparameter = \"gust.scale_length\"\nvalues = [1.0, -2.0, \"x\"]\n");
   CHECK(mentions(ds, "sweep.values", "element 2: expected a number > 0 (got -2), as gust.scale_length takes"));
   CHECK(mentions(ds, "sweep.values", "element 3: expected a number > 0 (got string \"x\")"));
   const Scenario s = load_scenario_text(
@@ -258,16 +259,48 @@ TEST_CASE("schema: unknown keys suggest the nearest key of the same table, else 
   CHECK(unknown_key_hint("controller.zzzzzzzz").rfind("valid keys of [controller]: mode, gamma", 0) == 0);
   CHECK(unknown_key_hint("vehicel") == "did you mean 'vehicle'?");
   // Every key the contract lists is known.
-  for (const char* key : {"schema", "units", "vehicle.name", "vehicle.mass", "vehicle.inertia.xz", "vehicle.span",
-                          "trim.velocity", "trim.body_rate", "trim.reference_speed", "controller.mode",
-                          "controller.gamma", "controller.rho_sigma", "controller.rho_omega", "controller.rho_eta",
-                          "controller.rho_u", "controller.design", "controller.gains", "controller.c_sigma",
-                          "controller.c_omega", "controller.c_omega_eps", "controller.margin", "controller.beta",
-                          "controller.energy", "initial.velocity_error", "initial.rate_error",
-                          "initial.attitude_deg", "gust.model", "gust.scale_length", "gust.intensity", "gust.seed",
-                          "gust.sample_time", "simulation.duration", "simulation.output_step", "simulation.rtol",
-                          "simulation.atol", "simulation.method", "simulation.substeps", "sweep.parameter",
-                          "sweep.values", "sweep.seeds", "sweep.designs", "vehicle.file"})
+  for (const char* key : {"schema",
+                          "units",
+                          "vehicle.name",
+                          "vehicle.mass",
+                          "vehicle.inertia.xz",
+                          "vehicle.span",
+                          "trim.velocity",
+                          "trim.body_rate",
+                          "trim.reference_speed",
+                          "controller.mode",
+                          "controller.gamma",
+                          "controller.rho_sigma",
+                          "controller.rho_omega",
+                          "controller.rho_eta",
+                          "controller.rho_u",
+                          "controller.design",
+                          "controller.gains",
+                          "controller.c_sigma",
+                          "controller.c_omega",
+                          "controller.c_omega_eps",
+                          "controller.margin",
+                          "controller.beta",
+                          "controller.energy",
+                          "initial.velocity_error",
+                          "initial.rate_error",
+                          "initial.attitude_deg",
+                          "gust.model",
+                          "gust.scale_length",
+                          "gust.intensity",
+                          "gust.seed",
+                          "gust.sample_time",
+                          "simulation.duration",
+                          "simulation.output_step",
+                          "simulation.rtol",
+                          "simulation.atol",
+                          "simulation.method",
+                          "simulation.substeps",
+                          "sweep.parameter",
+                          "sweep.values",
+                          "sweep.seeds",
+                          "sweep.designs",
+                          "vehicle.file"})
     CHECK(find_key(key) != nullptr);
 }
 
@@ -283,7 +316,8 @@ TEST_CASE("schema: suggestions stay cheap for absurd names, and mirror the lower
 }
 
 TEST_CASE("scenario: a table given as another type is reported once, not also as missing") {
-  const auto ds = problems(std::string(kInline).replace(std::string(kInline).find("[vehicle]"), 9, "vehicle = 3\n[vehicle2]"));
+  const auto ds =
+      problems(std::string(kInline).replace(std::string(kInline).find("[vehicle]"), 9, "vehicle = 3\n[vehicle2]"));
   CHECK(mentions(ds, "vehicle", "expected a table (got integer 3)"));
   for (const Diagnostic& d : ds) CHECK_FALSE((d.key == "vehicle" && d.message.find("missing") != std::string::npos));
 }

@@ -40,9 +40,7 @@ Attitude::State random_attitude_state(test::Random& rng, double rate_scale) {
   if (x.isApprox(Attitude::make_state(identity_quaternion<double>(), V3::Zero()), 0)) x(4) = rate_scale;
   return x;
 }
-V3 random_velocity(test::Random& rng, double scale) {
-  return rng.vector3<double>(1) * scale * rng.log_uniform(-4, 0);
-}
+V3 random_velocity(test::Random& rng, double scale) { return rng.vector3<double>(1) * scale * rng.log_uniform(-4, 0); }
 }  // namespace
 
 TEST_CASE("Eqs. (47), (51): Lyapunov gradients match central differences, Eqs. (48), (52) are Eq. (6)") {
@@ -57,9 +55,8 @@ TEST_CASE("Eqs. (47), (51): Lyapunov gradients match central differences, Eqs. (
     const auto x = random_attitude_state(rng, 3);
     const auto fd = test::central_gradient([&](const Attitude::State& y) { return att.lyapunov(y); }, x, 1e-4);
     CHECK((fd - att.lyapunov_gradient(x)).norm() <= 1e-7 * (att.lyapunov_gradient(x).norm() + att.lyapunov(x)));
-    CHECK(test::relative_error(att.control(x),
-                               Attitude::Control(-att.input_matrix().transpose() * att.lyapunov_gradient(x) / 0.36)) <
-          1e-14);
+    CHECK(test::relative_error(att.control(x), Attitude::Control(-att.input_matrix().transpose() *
+                                                                 att.lyapunov_gradient(x) / 0.36)) < 1e-14);
     const V3 s = random_velocity(rng, 100);
     const V3 fds = test::central_gradient([&](const V3& y) { return vel.lyapunov(y); }, s, 1e-3);
     CHECK(test::relative_error(fds, vel.lyapunov_gradient(s)) < 1e-7);
@@ -78,8 +75,7 @@ TEST_CASE("Sec. VI decoupling: both hover loops equal the velocity + attitude mo
     const auto hover = HoverModed::create(c.body, w, g).value;
     const auto full = VelocityAttitudeModed::create(c.body, Trim<double>{}, w, g).value;
     // Same entries up to the grouping of the arithmetic.
-    CHECK((hover.certificate_matrix() - full.certificate_matrix()).norm() <=
-          1e-15 * full.certificate_matrix().norm());
+    CHECK((hover.certificate_matrix() - full.certificate_matrix()).norm() <= 1e-15 * full.certificate_matrix().norm());
     CHECK(hover.certificate().lambda_max == Approx(full.certificate().lambda_max).epsilon(1e-14));
     test::Random rng(48);
     for (int i = 0; i < 500; ++i) {
@@ -131,7 +127,9 @@ TEST_CASE("Closed velocity loop: d|sigma|^2/dt = -2 C_sigma/(rho_u^2 m) |sigma|^
   }
 }
 
-TEST_CASE("Eq. (49) corrected is the exact threshold of the attitude certificate, as printed it is ~100x too large (ERRATA 4)") {
+TEST_CASE(
+    "Eq. (49) corrected is the exact threshold of the attitude certificate, as printed it is ~100x too large (ERRATA "
+    "4)") {
   for (const auto& c : cases()) {
     INFO(c.name);
     const auto w = test::paper_weights();
@@ -181,8 +179,8 @@ TEST_CASE("Gains 1% above Eqs. (49), (53): every hover certificate < 0 and the H
       const V3 s = random_velocity(rng, c.velocity_scale), omega = rng.vector3<double>(3);
       violations += att.hjpdi(xa) >= 0;
       violations += vel.hjpdi(s, omega) >= 0;
-      violations += hover.hjpdi(make_attitude_state(s, Quaternion<double>(xa(3), xa(0), xa(1), xa(2)),
-                                                    V3(xa.tail<3>()))) >= 0;
+      violations +=
+          hover.hjpdi(make_attitude_state(s, Quaternion<double>(xa(3), xa(0), xa(1), xa(2)), V3(xa.tail<3>()))) >= 0;
     }
     CHECK(violations == 0);
   }
@@ -195,8 +193,7 @@ TEST_CASE("Hover gains well below the bounds: states where the HJPDI is >= 0 exi
     const auto good = gains_at(c.body, w, 1.5);
     const Velocity vel = Velocity::create(c.body, w, {0.5 * good.c_sigma / 1.5, 1, 1}).value;
     CHECK(vel.hjpdi(V3(1, 2, 3), V3::Zero()) > 0);
-    const Attitude low_eps =
-        Attitude::create(c.body, w, {1, good.c_omega, 0.5 * Attitude::c_omega_eps_bound(w)}).value;
+    const Attitude low_eps = Attitude::create(c.body, w, {1, good.c_omega, 0.5 * Attitude::c_omega_eps_bound(w)}).value;
     Quaternion<double> q;
     q << std::cos(pi / 4), 0, std::sin(pi / 4), 0;
     CHECK(low_eps.hjpdi(Attitude::make_state(q, V3::Zero())) > 0);

@@ -91,8 +91,7 @@ TEST_CASE("ERRATA 1: only E with m_s (Eq. 39 corrected) gives the law of Eq. (45
                                V3(-k * (1.1e6 * x.segment<3>(7) + 4.0 * x.segment<3>(3))), 1e-300) < 1e-14);
     // Eq. (39) as printed (½ Cσ σᵀσ, no m_s) would give u_σ = −Cσ σ / (m_s ρu²), not Eq. (45a).
     const V3 printed_u_sigma = -k * x.segment<3>(0) * 25.0 / p.body.mass();
-    if (!x.segment<3>(0).isZero(0))
-      CHECK(test::relative_error(printed_u_sigma, V3(mode.control(x).head<3>())) > 0.99);
+    if (!x.segment<3>(0).isZero(0)) CHECK(test::relative_error(printed_u_sigma, V3(mode.control(x).head<3>())) > 0.99);
   }
 }
 
@@ -228,7 +227,8 @@ TEST_CASE("Gains well below the Eq. (43) bounds: states where the HJPDI is >= 0 
     const auto good = gains_at(p, 1.5);
     // Cσ at half its bound: a pure velocity error.
     const Mode low_sigma = make(p, {0.5 * Mode::c_sigma_bound(p.body, p.weights), good.c_omega, good.c_omega_eps});
-    CHECK(low_sigma.hjpdi(make_attitude_state(V3(c.velocity_scale, 0, 0), identity_quaternion<double>(), V3(V3::Zero()))) > 0);
+    CHECK(low_sigma.hjpdi(
+              make_attitude_state(V3(c.velocity_scale, 0, 0), identity_quaternion<double>(), V3(V3::Zero()))) > 0);
     // Cωε at half its bound: a pure attitude error of 90° at rest.
     const Mode low_eps = make(p, {good.c_sigma, good.c_omega, 0.5 * Mode::c_omega_eps_bound(p.weights)});
     Quaternion<double> q;

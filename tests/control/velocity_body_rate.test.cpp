@@ -89,9 +89,9 @@ TEST_CASE("Eq. (16): the mode's dynamics is Eq. (14) with u and d") {
   for (int i = 0; i < 200; ++i) {
     const State x = random_state(rng, 500, 3);
     const Vector6<double> u = rng.vector<double, 6>(1e5), d = rng.vector<double, 6>(1e5);
-    const auto ref = perturbation_dynamics(p.body, p.trim, Vector3<double>(x.head<3>()), Vector3<double>(x.tail<3>()),
-                                           Vector3<double>(u.head<3>() + d.head<3>()),
-                                           Vector3<double>(u.tail<3>() + d.tail<3>()));
+    const auto ref =
+        perturbation_dynamics(p.body, p.trim, Vector3<double>(x.head<3>()), Vector3<double>(x.tail<3>()),
+                              Vector3<double>(u.head<3>() + d.head<3>()), Vector3<double>(u.tail<3>() + d.tail<3>()));
     Vector6<double> expected;
     expected << ref.velocity, ref.body_rate;
     CHECK(test::relative_error(mode.dynamics(x, u, d), expected) < 1e-12);
@@ -207,7 +207,9 @@ TEST_CASE("Lemma 1 dissipation identity: dE/dt + |z|^2/2 - gamma^2 |d|^2/2 = HJP
   }
 }
 
-TEST_CASE("Lemma 1 (3) with g1 g1^T (ERRATA 6): along the closed loop, dE/dt < -dE^T(g1g1^T/g^2 + g2g2^T/ru^2)dE/2 - h1^2/2") {
+TEST_CASE(
+    "Lemma 1 (3) with g1 g1^T (ERRATA 6): along the closed loop, dE/dt < -dE^T(g1g1^T/g^2 + g2g2^T/ru^2)dE/2 - "
+    "h1^2/2") {
   for (const auto& c : cases()) {
     INFO(c.name);
     const Mode mode = make(c.problem, gains_at(c.problem, 1.05));
@@ -218,9 +220,9 @@ TEST_CASE("Lemma 1 (3) with g1 g1^T (ERRATA 6): along the closed loop, dE/dt < -
       const State x = random_state(rng, c.velocity_scale, c.rate_scale);
       const State p = mode.lyapunov_gradient(x);
       const double de_dt = p.dot(mode.dynamics(x, mode.control(x), Mode::Disturbance::Zero()));
-      const double bound = -0.5 * p.dot((g * g.transpose() / (w.gamma * w.gamma) +
-                                         g * g.transpose() / (w.rho_u * w.rho_u)) * p) -
-                           0.5 * mode.performance_squared(x);
+      const double bound =
+          -0.5 * p.dot((g * g.transpose() / (w.gamma * w.gamma) + g * g.transpose() / (w.rho_u * w.rho_u)) * p) -
+          0.5 * mode.performance_squared(x);
       CHECK(de_dt < bound);
       CHECK(de_dt < 0);
     }

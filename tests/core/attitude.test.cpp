@@ -115,7 +115,7 @@ TEST_CASE("Geodesic metric: D from the quaternion (Eq. 36) equals Eq. (9) from t
     CHECK(d36 <= pi);
     // Eq. (9) via arccos loses digits where its argument is near 1 (small angles): error ≲ sqrt(ε).
     CHECK(std::abs(d36 - d9) < 1e-7);
-    CHECK(std::abs(d36 - 2 * std::acos(std::min(1.0, std::abs(q(0)))) ) < 1e-7);
+    CHECK(std::abs(d36 - 2 * std::acos(std::min(1.0, std::abs(q(0))))) < 1e-7);
   }
 }
 

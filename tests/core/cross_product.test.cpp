@@ -44,11 +44,11 @@ TEMPLATE_TEST_CASE("Eqs. (8a)-(8f): properties of S(K) on random vectors", "", f
   for (int i = 0; i < 1000; ++i) {
     const V k = rng.vector3<TestType>(1), j = rng.vector3<TestType>(1);
     const auto sk = cross_product_matrix(k);
-    CHECK((sk.transpose() + sk).norm() == 0);                                                       // (8a) exact
-    CHECK((cross_product_matrix(V(k + j)) - sk - cross_product_matrix(j)).norm() <= tol);           // (8b)
-    CHECK((sk * j + cross_product_matrix(j) * k).norm() <= tol);                                    // (8c)
-    CHECK((sk * k).norm() <= tol);                                                                  // (8d)
-    CHECK(std::abs(j.dot(sk * j)) <= tol);                                                          // (8e)
+    CHECK((sk.transpose() + sk).norm() == 0);                                              // (8a) exact
+    CHECK((cross_product_matrix(V(k + j)) - sk - cross_product_matrix(j)).norm() <= tol);  // (8b)
+    CHECK((sk * j + cross_product_matrix(j) * k).norm() <= tol);                           // (8c)
+    CHECK((sk * k).norm() <= tol);                                                         // (8d)
+    CHECK(std::abs(j.dot(sk * j)) <= tol);                                                 // (8e)
     // (8f) with the spectral norm: Sᵀ(K)S(K) = ‖K‖² I3 − K Kᵀ, whose eigenvalues are ‖K‖², ‖K‖², 0,
     // so the singular values of S(K) are ‖K‖, ‖K‖, 0 and ‖S(K)‖₂ = ‖K‖.
     const Matrix3<TestType> sts = sk.transpose() * sk;

@@ -59,9 +59,9 @@ TEST_CASE("Eq. (57): the normalized equations of motion are Eq. (14) scaled, at 
     const Vector3<double> sb = rng.vector3<double>(0.5), wb = rng.vector3<double>(0.5);
     const Vector3<double> fb = rng.vector3<double>(1), mb = rng.vector3<double>(1);
     const auto bar = perturbation_dynamics(nb, nt, sb, wb, fb, mb);  // Eq. (57), barred
-    const auto phys = perturbation_dynamics(body, trim, Vector3<double>(sb * n.velocity()),
-                                            Vector3<double>(wb * n.rate()), Vector3<double>(fb * n.force()),
-                                            Vector3<double>(mb * n.moment()));
+    const auto phys =
+        perturbation_dynamics(body, trim, Vector3<double>(sb * n.velocity()), Vector3<double>(wb * n.rate()),
+                              Vector3<double>(fb * n.force()), Vector3<double>(mb * n.moment()));
     // dσ/dt = (U0 / (r_g/U0)) dσ̄/dt̄ and dω/dt = ((U0/r_g) / (r_g/U0)) dω̄/dt̄.
     CHECK(test::relative_error(phys.velocity, (bar.velocity * n.velocity() / n.time()).eval()) < 1e-12);
     CHECK(test::relative_error(phys.body_rate, (bar.body_rate * n.rate() / n.time()).eval()) < 1e-12);

@@ -14,8 +14,7 @@ struct Sample {
   V3 sigma, omega, force, moment;
 };
 Sample sample(test::Random& rng) {
-  return Sample{rng.vector3<double>(200), rng.vector3<double>(2), rng.vector3<double>(1e5),
-                rng.vector3<double>(1e6)};
+  return Sample{rng.vector3<double>(200), rng.vector3<double>(2), rng.vector3<double>(1e5), rng.vector3<double>(1e6)};
 }
 }  // namespace
 
@@ -28,7 +27,8 @@ TEST_CASE("Trim force and moment make (Sigma0, Omega0) an equilibrium of Eq. (12
   CHECK(d.body_rate.norm() < 1e-12);
   // u_Σ0 = m S(Ω0) Σ0 and u_Ω0 = S(Ω0) I_M Ω0, with S of Eq. (7).
   CHECK((trim_force(body, trim) - body.mass() * cross_product_matrix(trim.body_rate) * trim.velocity).norm() < 1e-9);
-  CHECK((trim_moment(body, trim) - cross_product_matrix(trim.body_rate) * body.inertia() * trim.body_rate).norm() < 1e-9);
+  CHECK((trim_moment(body, trim) - cross_product_matrix(trim.body_rate) * body.inertia() * trim.body_rate).norm() <
+        1e-9);
 }
 
 TEST_CASE("Eq. (12) in total variables and Eq. (14) about trim agree at random states") {
@@ -63,12 +63,15 @@ TEST_CASE("Eq. (12) satisfies the scalar equations (11a)-(11f) with products of 
     CHECK(m * d.velocity(1) == Approx(m * (-U * R + W * P) + force(1)).epsilon(1e-12));  // (11b)
     CHECK(m * d.velocity(2) == Approx(m * (-V * P + U * Q) + force(2)).epsilon(1e-12));  // (11c)
     const double scale = 1e6;
-    CHECK(Ixx * Pd - (Ixz * (Rd + P * Q) + Ixy * (Qd - P * R) + Iyz * (Q * Q - R * R) + (Iyy - Izz) * Q * R +
-                      moment(0)) == Approx(0).margin(1e-9 * scale));  // (11d)
-    CHECK(Iyy * Qd - (Ixy * (Pd + Q * R) + Iyz * (Rd - P * Q) + Ixz * (R * R - P * P) + (Izz - Ixx) * P * R +
-                      moment(1)) == Approx(0).margin(1e-9 * scale));  // (11e)
-    CHECK(Izz * Rd - (Iyz * (Qd + P * R) + Ixz * (Pd - Q * R) + Ixy * (P * P - Q * Q) + (Ixx - Iyy) * P * Q +
-                      moment(2)) == Approx(0).margin(1e-9 * scale));  // (11f)
+    CHECK(Ixx * Pd -
+              (Ixz * (Rd + P * Q) + Ixy * (Qd - P * R) + Iyz * (Q * Q - R * R) + (Iyy - Izz) * Q * R + moment(0)) ==
+          Approx(0).margin(1e-9 * scale));  // (11d)
+    CHECK(Iyy * Qd -
+              (Ixy * (Pd + Q * R) + Iyz * (Rd - P * Q) + Ixz * (R * R - P * P) + (Izz - Ixx) * P * R + moment(1)) ==
+          Approx(0).margin(1e-9 * scale));  // (11e)
+    CHECK(Izz * Rd -
+              (Iyz * (Qd + P * R) + Ixz * (Pd - Q * R) + Ixy * (P * P - Q * Q) + (Ixx - Iyy) * P * Q + moment(2)) ==
+          Approx(0).margin(1e-9 * scale));  // (11f)
   }
 }
 
@@ -81,8 +84,8 @@ TEST_CASE("Eq. (15) is the Jacobian of Eq. (14) at trim (central differences)") 
     // rounding: error ≈ ε |f| / h. With h = 1e-3 (ft/s, rad/s) that is < 1e-9 relative.
     const double h = 1e-3;
     auto f = [&](const Vector6<double>& x, const Vector6<double>& u) {
-      const auto d = perturbation_dynamics(body, trim, V3(x.head<3>()), V3(x.tail<3>()), V3(u.head<3>()),
-                                           V3(u.tail<3>()));
+      const auto d =
+          perturbation_dynamics(body, trim, V3(x.head<3>()), V3(x.tail<3>()), V3(u.head<3>()), V3(u.tail<3>()));
       Vector6<double> out;
       out << d.velocity, d.body_rate;
       return out;
@@ -112,8 +115,8 @@ TEST_CASE("Torque-free rotation conserves kinetic energy and angular momentum ma
     const auto d = total_dynamics(body, vel, rate, V3(V3::Zero()), V3(V3::Zero()));
     const V3 h = body.inertia() * rate;
     const double scale = h.norm() * rate.norm();
-    CHECK(std::abs(rate.dot(body.inertia() * d.body_rate)) <= 1e-12 * scale);  // d(½ΩᵀIΩ)/dt = 0
+    CHECK(std::abs(rate.dot(body.inertia() * d.body_rate)) <= 1e-12 * scale);          // d(½ΩᵀIΩ)/dt = 0
     CHECK(std::abs(h.dot(body.inertia() * d.body_rate)) <= 1e-12 * scale * h.norm());  // d(½|IΩ|²)/dt = 0
-    CHECK(std::abs(vel.dot(d.velocity)) <= 1e-12 * vel.squaredNorm() * rate.norm());  // |Σ| constant without force
+    CHECK(std::abs(vel.dot(d.velocity)) <= 1e-12 * vel.squaredNorm() * rate.norm());   // |Σ| constant without force
   }
 }

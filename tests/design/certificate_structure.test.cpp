@@ -15,11 +15,7 @@ using namespace design_test;
 namespace {
 
 std::vector<DesignProblem> all_problems() {
-  return {f16_mode1(),
-          f16_mode2(),
-          lynx_mode1(),
-          lynx_mode2(),
-          lynx_hover(),
+  return {f16_mode1(), f16_mode2(), lynx_mode1(), lynx_mode2(), lynx_hover(),
           lynx_hover(DesignMode::hover_velocity_only),
           // Σ0 = 0: the groups change shape (M = diag(a I3, M22); A's σ block decouples).
           problem(DesignMode::velocity_body_rate, f16_body(), trim_of(0, 0, 0, 0.1, -0.2, 0.05), 500),
@@ -61,7 +57,8 @@ Eigen::VectorXd certificate_spectrum(const DesignProblem& p, const ControlGains<
 
 }  // namespace
 
-TEST_CASE("lambda_max of every certificate (Eqs. 28, 42) is the largest structural group, and each group is an eigenvalue") {
+TEST_CASE(
+    "lambda_max of every certificate (Eqs. 28, 42) is the largest structural group, and each group is an eigenvalue") {
   for (const DesignProblem& p : all_problems()) {
     for (const auto& d : gain_samples()) {
       const ControlGains<double> g = nlhinf::gains_of(p.mode, d.p);
@@ -80,7 +77,9 @@ TEST_CASE("lambda_max of every certificate (Eqs. 28, 42) is the largest structur
   }
 }
 
-TEST_CASE("Analytic gradients of the groups (Hellmann-Feynman for mode 1, closed forms otherwise) match central differences") {
+TEST_CASE(
+    "Analytic gradients of the groups (Hellmann-Feynman for mode 1, closed forms otherwise) match central "
+    "differences") {
   for (const DesignProblem& p : all_problems()) {
     const int n = nlhinf::decision_size(p.mode);
     for (const auto& d : gain_samples()) {
@@ -107,10 +106,13 @@ TEST_CASE("Analytic gradients of the groups (Hellmann-Feynman for mode 1, closed
   }
 }
 
-TEST_CASE("Mode 1 groups: [Sigma0; 0] carries the eigenvalue a = rho_sigma/4 - k C_sigma^2 exactly (S(Sigma0)^T Sigma0 = 0)") {
+TEST_CASE(
+    "Mode 1 groups: [Sigma0; 0] carries the eigenvalue a = rho_sigma/4 - k C_sigma^2 exactly (S(Sigma0)^T Sigma0 = "
+    "0)") {
   const DesignProblem p = f16_mode1();
   const double gains[2] = {1.3, 2.7};
-  const auto m = nlhinf::VelocityBodyRateModed::create(p.body, p.trim, p.weights, ControlGains<double>{1.3, 2.7, 0}).value;
+  const auto m =
+      nlhinf::VelocityBodyRateModed::create(p.body, p.trim, p.weights, ControlGains<double>{1.3, 2.7, 0}).value;
   nlhinf::Vector6<double> v = nlhinf::Vector6<double>::Zero();
   v.head<3>() = p.trim.velocity.normalized();
   const double a = nlhinf::certificate_groups(p, gains).value[0];

@@ -14,11 +14,13 @@
 using namespace design_test;
 using nlhinf::DesignResult;
 
-TEST_CASE("Certified designs: the HJPDI (Eq. 5 via mode.hjpdi) is negative at 1000 sampled states, and never above lambda_max |x|^2") {
+TEST_CASE(
+    "Certified designs: the HJPDI (Eq. 5 via mode.hjpdi) is negative at 1000 sampled states, and never above "
+    "lambda_max |x|^2") {
   for (const DesignProblem& p :
        {f16_mode1(), f16_mode2(), lynx_mode1(), lynx_hover(), lynx_hover(DesignMode::hover_velocity_only)}) {
-    for (const DesignResult& r : {nlhinf::design_bounds(p, 1.1), nlhinf::design_min_energy(p, -1.0),
-                                  nlhinf::design_max_convergence(p, 12.0)}) {
+    for (const DesignResult& r :
+         {nlhinf::design_bounds(p, 1.1), nlhinf::design_min_energy(p, -1.0), nlhinf::design_max_convergence(p, 12.0)}) {
       INFO(nlhinf::name_of(p.mode) << ", solver " << nlhinf::name_of(r.solver));
       REQUIRE(r.feasible);
       CHECK(r.certification.negative_definite);
@@ -31,7 +33,9 @@ TEST_CASE("Certified designs: the HJPDI (Eq. 5 via mode.hjpdi) is negative at 10
   }
 }
 
-TEST_CASE("Certification of the paper's printed gains (0.0356, 0.0281): lambda_max = +0.2674 and the sampled HJPDI is positive somewhere") {
+TEST_CASE(
+    "Certification of the paper's printed gains (0.0356, 0.0281): lambda_max = +0.2674 and the sampled HJPDI is "
+    "positive somewhere") {
   const auto c = nlhinf::certify(f16_mode1(), ControlGains<double>{0.0356, 0.0281, 0}, 1000, 1);
   CHECK(c.lambda_max == Approx(0.2674).margin(5e-5));
   CHECK_FALSE(c.negative_definite);
@@ -39,7 +43,8 @@ TEST_CASE("Certification of the paper's printed gains (0.0356, 0.0281): lambda_m
   CHECK(c.hjpdi_max_ratio > 0);
 }
 
-TEST_CASE("Certification samples are deterministic: the same seed gives the same worst ratio, another seed other states") {
+TEST_CASE(
+    "Certification samples are deterministic: the same seed gives the same worst ratio, another seed other states") {
   const ControlGains<double> g{1.0, 4.0, 0};
   const auto a = nlhinf::certify(f16_mode1(), g, 500, 42), b = nlhinf::certify(f16_mode1(), g, 500, 42);
   const auto c = nlhinf::certify(f16_mode1(), g, 500, 43);

@@ -73,9 +73,17 @@ inline double golden_minimize(const std::function<double(double)>& f, double a, 
   double fc = f(c), fd = f(d);
   for (int i = 0; i < 200 && (b - a) > 1e-12 * (std::abs(a) + std::abs(b)); ++i) {
     if (fc < fd) {
-      b = d; d = c; fd = fc; c = b - g * (b - a); fc = f(c);
+      b = d;
+      d = c;
+      fd = fc;
+      c = b - g * (b - a);
+      fc = f(c);
     } else {
-      a = c; c = d; fc = fd; d = a + g * (b - a); fd = f(d);
+      a = c;
+      c = d;
+      fc = fd;
+      d = a + g * (b - a);
+      fd = f(d);
     }
   }
   const double x = 0.5 * (a + b);
@@ -84,15 +92,18 @@ inline double golden_minimize(const std::function<double(double)>& f, double a, 
 }
 
 /// Grid of `points` + golden-section refinement around the best grid point, on [a, b].
-inline double grid_then_golden(const std::function<double(double)>& f, double a, double b, int points,
-                               double* fmin) {
+inline double grid_then_golden(const std::function<double(double)>& f, double a, double b, int points, double* fmin) {
   int best = 0;
   double best_value = std::numeric_limits<double>::infinity();
   for (int i = 0; i <= points; ++i) {
     const double v = f(a + (b - a) * i / points);
-    if (v < best_value) { best_value = v; best = i; }
+    if (v < best_value) {
+      best_value = v;
+      best = i;
+    }
   }
-  const double lo = a + (b - a) * std::max(0, best - 1) / points, hi = a + (b - a) * std::min(points, best + 1) / points;
+  const double lo = a + (b - a) * std::max(0, best - 1) / points,
+               hi = a + (b - a) * std::min(points, best + 1) / points;
   return golden_minimize(f, lo, hi, fmin);
 }
 
@@ -104,7 +115,10 @@ inline double mode1_min_energy_oracle(const DesignProblem& p, double beta, doubl
     double hi = 1;
     while (!(lambda(p, hi * c, hi * s) <= beta)) hi *= 2;
     double lo = hi / 2;
-    while (lambda(p, lo * c, lo * s) <= beta) { hi = lo; lo /= 2; }
+    while (lambda(p, lo * c, lo * s) <= beta) {
+      hi = lo;
+      lo /= 2;
+    }
     for (int i = 0; i < 80 && hi - lo > 1e-15 * hi; ++i) {
       const double mid = 0.5 * (lo + hi);
       (lambda(p, mid * c, mid * s) <= beta ? hi : lo) = mid;
@@ -136,8 +150,12 @@ struct Constants {
 inline Constants constants(const DesignProblem& p) {
   const double pi = 3.14159265358979323846;
   const auto& w = p.weights;
-  return Constants{0.5 * (1 / (w.rho_u * w.rho_u) - 1 / (w.gamma * w.gamma)), 0.25 * p.body.mass() * w.rho_sigma,
-                   0.5 * w.rho_eta * pi * pi, p.body.inertia_norm(), p.trim.velocity.norm(), p.body.mass(),
+  return Constants{0.5 * (1 / (w.rho_u * w.rho_u) - 1 / (w.gamma * w.gamma)),
+                   0.25 * p.body.mass() * w.rho_sigma,
+                   0.5 * w.rho_eta * pi * pi,
+                   p.body.inertia_norm(),
+                   p.trim.velocity.norm(),
+                   p.body.mass(),
                    w.rho_omega};
 }
 
@@ -165,7 +183,7 @@ inline double velocity_rate_energy2(const Constants& c, double A, double C, doub
 /// Least energy J² with every group ≤ t (velocity_attitude when attitude = true and s > 0; hover).
 inline double energy2_for(const DesignProblem& p, double t) {
   const Constants c = constants(p);
-  const double z = std::max(0.0, (c.e0 - t) / c.k);                    // e ≤ t
+  const double z = std::max(0.0, (c.e0 - t) / c.k);                      // e ≤ t
   const double C = (1.5 * std::sqrt(z) + 0.25 * c.rho_omega) * c.n - t;  // c ≤ t with that Cωε
   const double A = c.a0 - t;
   if (p.mode == DesignMode::hover) return std::max(0.0, A / c.k) + std::max(0.0, C / c.k) + z;

@@ -23,7 +23,9 @@ bool agrees(double value, double reference) {
 
 }  // namespace
 
-TEST_CASE("max_convergence, F-16 and Lynx velocity + body rate: I_min within 1e-4 of a grid + golden-section search on the circle J = E") {
+TEST_CASE(
+    "max_convergence, F-16 and Lynx velocity + body rate: I_min within 1e-4 of a grid + golden-section search on the "
+    "circle J = E") {
   for (const DesignProblem& p : {f16_mode1(), lynx_mode1()}) {
     for (double energy : {0.0454, 1.0, 2.4, 4.0, 9.0, 20.0}) {
       INFO("mode 1, E = " << energy);
@@ -40,7 +42,9 @@ TEST_CASE("max_convergence, F-16 and Lynx velocity + body rate: I_min within 1e-
   }
 }
 
-TEST_CASE("max_convergence, velocity + attitude and hover: I_min within 1e-4 of the least t whose minimum energy (Eq. 42) is E^2") {
+TEST_CASE(
+    "max_convergence, velocity + attitude and hover: I_min within 1e-4 of the least t whose minimum energy (Eq. 42) is "
+    "E^2") {
   for (const DesignProblem& p : {f16_mode2(), lynx_mode2(), lynx_hover()}) {
     for (double energy : {0.0454, 1.0, 4.0, 6.0, 9.0, 20.0}) {
       INFO(nlhinf::name_of(p.mode) << ", E = " << energy);
@@ -82,7 +86,9 @@ TEST_CASE("max_convergence, neighbour check: no point of the sphere J = E near t
   }
 }
 
-TEST_CASE("max_convergence at the paper's J = 0.0454 (F-16 mode 1, literal Eq. 28): infeasible, the infimum lambda_max_bar = +0.25 approached as C_sigma -> 0, not -47.49") {
+TEST_CASE(
+    "max_convergence at the paper's J = 0.0454 (F-16 mode 1, literal Eq. 28): infeasible, the infimum lambda_max_bar = "
+    "+0.25 approached as C_sigma -> 0, not -47.49") {
   const DesignResult r = nlhinf::design_max_convergence(f16_mode1(), 0.0454);
   CHECK(r.status == DesignStatus::infeasible);
   CHECK_FALSE(r.feasible);
@@ -111,7 +117,8 @@ TEST_CASE("min_energy and max_convergence are dual: I_min(J_min(beta)) = beta") 
 }
 
 TEST_CASE("max_convergence is deterministic, and refuses invalid requests") {
-  const DesignResult a = nlhinf::design_max_convergence(f16_mode1(), 4.0), b = nlhinf::design_max_convergence(f16_mode1(), 4.0);
+  const DesignResult a = nlhinf::design_max_convergence(f16_mode1(), 4.0),
+                     b = nlhinf::design_max_convergence(f16_mode1(), 4.0);
   CHECK(std::memcmp(&a.gains_bar, &b.gains_bar, sizeof a.gains_bar) == 0);
   CHECK(std::memcmp(&a.lambda_max_bar, &b.lambda_max_bar, sizeof(double)) == 0);
   CHECK(nlhinf::design_max_convergence(f16_mode1(), 0.0).status == DesignStatus::invalid_problem);

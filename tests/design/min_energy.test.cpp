@@ -36,7 +36,9 @@ void check_certified(const DesignResult& r, double beta) {
 
 }  // namespace
 
-TEST_CASE("min_energy, F-16 and Lynx velocity + body rate: J_min within 1e-4 of an independent ray-bisection reference, constraint active") {
+TEST_CASE(
+    "min_energy, F-16 and Lynx velocity + body rate: J_min within 1e-4 of an independent ray-bisection reference, "
+    "constraint active") {
   struct Case {
     const char* name;
     DesignProblem p;
@@ -75,7 +77,9 @@ TEST_CASE("min_energy, velocity + attitude and hover: J_min within 1e-4 of the c
   }
 }
 
-TEST_CASE("min_energy, hover: the two loops are designed separately (Sec. VI) — C_sigma from Eq. (53)'s loop alone, (C_omega, C_omega_eps) from the attitude loop alone") {
+TEST_CASE(
+    "min_energy, hover: the two loops are designed separately (Sec. VI) — C_sigma from Eq. (53)'s loop alone, "
+    "(C_omega, C_omega_eps) from the attitude loop alone") {
   const DesignProblem both = lynx_hover();
   const DesignProblem velocity_only = lynx_hover(DesignMode::hover_velocity_only);
   for (double beta : {-0.5, -11.78}) {
@@ -93,7 +97,9 @@ TEST_CASE("min_energy, hover: the two loops are designed separately (Sec. VI) �
   }
 }
 
-TEST_CASE("min_energy, hover velocity loop only: the closed form C_sigma = sqrt((1/4 - beta)/k) agrees with a bisection on the loop's certificate") {
+TEST_CASE(
+    "min_energy, hover velocity loop only: the closed form C_sigma = sqrt((1/4 - beta)/k) agrees with a bisection on "
+    "the loop's certificate") {
   const DesignProblem p = lynx_hover(DesignMode::hover_velocity_only);
   for (double beta : {-0.01, -1.0, -11.78}) {
     const DesignResult r = nlhinf::design_min_energy(p, beta);
@@ -136,7 +142,9 @@ std::vector<double> pieces(const DesignProblem& p, const nlhinf::DecisionVector&
 
 }  // namespace
 
-TEST_CASE("min_energy, KKT check: no feasible neighbour has a smaller J, and -grad J is a non-negative combination of the active pieces' gradients") {
+TEST_CASE(
+    "min_energy, KKT check: no feasible neighbour has a smaller J, and -grad J is a non-negative combination of the "
+    "active pieces' gradients") {
   for (const DesignProblem& p : {f16_mode1(), lynx_mode1(), f16_mode2(), lynx_hover()}) {
     const double beta = -1.0;
     const DesignResult r = nlhinf::design_min_energy(p, beta);
@@ -187,7 +195,8 @@ TEST_CASE("min_energy, KKT check: no feasible neighbour has a smaller J, and -gr
   }
 }
 
-TEST_CASE("Paper Sec. VII.D claim holds with the literal equations: J_min increases as beta decreases (F-16, every mode)") {
+TEST_CASE(
+    "Paper Sec. VII.D claim holds with the literal equations: J_min increases as beta decreases (F-16, every mode)") {
   for (const DesignProblem& p : {f16_mode1(), f16_mode2(), lynx_hover()}) {
     double previous = 0;
     for (double beta : {-0.001, -0.01, -0.1, -1.0, -5.0, -11.78, -20.0, -50.0, -200.0}) {
@@ -200,7 +209,9 @@ TEST_CASE("Paper Sec. VII.D claim holds with the literal equations: J_min increa
   }
 }
 
-TEST_CASE("min_energy with the paper's beta = -11.78 (F-16 mode 1, literal Eq. 28): J_min = 9.0032 at (6.2959, 6.4358), not the printed 0.0437 at (0.0379, 0.0217)") {
+TEST_CASE(
+    "min_energy with the paper's beta = -11.78 (F-16 mode 1, literal Eq. 28): J_min = 9.0032 at (6.2959, 6.4358), not "
+    "the printed 0.0437 at (0.0379, 0.0217)") {
   const DesignResult r = nlhinf::design_min_energy(f16_mode1(), -11.78);
   CHECK(r.feasible);
   CHECK(r.J == Approx(9.0032).margin(5e-5));
@@ -243,13 +254,15 @@ TEST_CASE("min_energy refuses invalid problems and reports unreachable beta as i
     CHECK(r.status == DesignStatus::infeasible);
     CHECK_FALSE(r.feasible);
     CHECK_FALSE(r.target_met);
-    CHECK(r.lambda_max_bar < 0);   // certified negative definite, just not ≤ β
+    CHECK(r.lambda_max_bar < 0);  // certified negative definite, just not ≤ β
     CHECK(r.gains_bar.c_omega <= 100);
     CHECK(r.gains_bar.c_omega > 25);  // the largest scaled bounds point tried
   }
 }
 
-TEST_CASE("Both optimizing designs agree with the independent references on 24 pseudo-random problems (vehicles, trims, weights with gamma near rho_u)") {
+TEST_CASE(
+    "Both optimizing designs agree with the independent references on 24 pseudo-random problems (vehicles, trims, "
+    "weights with gamma near rho_u)") {
   // Weights with ρu up to 0.95 γ make k = ½(ρu⁻² − γ⁻²) small and the gains span two decades —
   // the case that once stalled SLSQP in linear gains (see gain-design.md, "Formulations").
   nlhinf::detail::SplitMix64 rng(2024);
@@ -262,13 +275,13 @@ TEST_CASE("Both optimizing designs agree with the independent references on 24 p
     switch (i % 3) {
       case 0:
         p = problem(DesignMode::velocity_body_rate, body,
-                    trim_of(uniform(50, 600), uniform(-50, 50), uniform(-30, 30), uniform(-0.5, 0.5), uniform(-0.5, 0.5),
-                            uniform(-0.5, 0.5)),
+                    trim_of(uniform(50, 600), uniform(-50, 50), uniform(-30, 30), uniform(-0.5, 0.5),
+                            uniform(-0.5, 0.5), uniform(-0.5, 0.5)),
                     uniform(50, 600), w);
         break;
       case 1:
-        p = problem(DesignMode::velocity_attitude, body, trim_of(uniform(50, 600), uniform(-50, 50), uniform(-30, 30), 0, 0, 0),
-                    uniform(50, 600), w);
+        p = problem(DesignMode::velocity_attitude, body,
+                    trim_of(uniform(50, 600), uniform(-50, 50), uniform(-30, 30), 0, 0, 0), uniform(50, 600), w);
         break;
       default: p = problem(DesignMode::hover, body, trim_of(0, 0, 0, 0, 0, 0), uniform(300, 800), w); break;
     }

@@ -67,13 +67,15 @@ TEST_CASE("Eq. (56): d_sigma is exactly the change of -m S(Omega) Sigma when Sig
   for (int n = 0; n < 200; ++n) {
     const Case c = sample(rng, trim);
     const V3 ds = c.gust.head<3>(), dw = c.gust.tail<3>();
-    const V3 change = -body.mass() * cross(V3(c.rate + dw), V3(c.velocity + ds)) + body.mass() * cross(c.rate, c.velocity);
+    const V3 change =
+        -body.mass() * cross(V3(c.rate + dw), V3(c.velocity + ds)) + body.mass() * cross(c.rate, c.velocity);
     const V6 d = gust_disturbance(body, trim, c.velocity, c.rate, c.gust);
     CHECK((d.head<3>() - change).norm() <= 1e-11 * change.norm() + 1e-7);
   }
 }
 
-TEST_CASE("Eq. (56) as printed (ERRATA 11): d_omega is the exact change of -S(Omega) I_M Omega only at Omega = Omega0") {
+TEST_CASE(
+    "Eq. (56) as printed (ERRATA 11): d_omega is the exact change of -S(Omega) I_M Omega only at Omega = Omega0") {
   // Printed: S(I_M Ω0)Δω − S(Ω + Δω) I_M Δω. Exact change of −Ω × I_M Ω (Eq. 12b) when Ω → Ω + Δω:
   // −Δω × I_M Ω − Ω × I_M Δω − Δω × I_M Δω. They differ by Δω × I_M (Ω − Ω0) = Δω × I_M ω:
   // zero at Ω = Ω0, not otherwise. nlhinf implements the printed form (Σ, Ω total, Ω0 trim).
@@ -88,7 +90,8 @@ TEST_CASE("Eq. (56) as printed (ERRATA 11): d_omega is the exact change of -S(Om
       return V3(-cross(V3(rate + dw), V3(im * V3(rate + dw))) + cross(rate, V3(im * rate)));
     };
     const V6 at_trim = gust_disturbance(body, trim, c.velocity, trim.body_rate, c.gust);
-    CHECK((at_trim.tail<3>() - exact_change(trim.body_rate)).norm() <= 1e-10 * exact_change(trim.body_rate).norm() + 1e-8);
+    CHECK((at_trim.tail<3>() - exact_change(trim.body_rate)).norm() <=
+          1e-10 * exact_change(trim.body_rate).norm() + 1e-8);
     const V6 off_trim = gust_disturbance(body, trim, c.velocity, c.rate, c.gust);
     const V3 omega = c.rate - trim.body_rate;  // ω, the rate deviation
     const V3 predicted_gap = cross(dw, V3(im * omega));
@@ -97,7 +100,8 @@ TEST_CASE("Eq. (56) as printed (ERRATA 11): d_omega is the exact change of -S(Om
   }
 }
 
-TEST_CASE("Eq. (56) is a linear plus a quadratic form in the gust: d(a g) = a L g + a^2 Q(g), linear in Delta sigma alone") {
+TEST_CASE(
+    "Eq. (56) is a linear plus a quadratic form in the gust: d(a g) = a L g + a^2 Q(g), linear in Delta sigma alone") {
   // L = [[−m S(Ω), m S(Σ)], [0, S(I_M Ω0) − S(Ω) I_M]] (fixed Σ, Ω), Q(g) = [−m Δω × Δσ; −Δω × I_M Δω].
   const auto body = test::f16();
   const auto trim = test::f16_trim();

@@ -92,7 +92,8 @@ TEST_CASE("The realization C(sI − A)⁻¹B is the six MIL-F-8785C Dryden forms
   }
 }
 
-TEST_CASE("Dryden stationary variances: u, v, w exactly sigma_w^2, p in closed form, all six by Lyapunov = quadrature") {
+TEST_CASE(
+    "Dryden stationary variances: u, v, w exactly sigma_w^2, p in closed form, all six by Lyapunov = quadrature") {
   // Continuous Lyapunov A P + P Aᵀ + π B Bᵀ = 0 (exact up to the 64×64 solve, ~1e-13) against
   // π ∫|H(jω)|² dω/(2π) = ∫₀^∞ |H|² dω of the specification's forms by composite Simpson on
   // ω = w0 tan θ (4000 intervals: the integrand is smooth and the rule converges as h⁴, ~1e-9).
@@ -116,7 +117,8 @@ TEST_CASE("Dryden stationary variances: u, v, w exactly sigma_w^2, p in closed f
     }
     // The 8-state covariance is positive definite: the realization is controllable from the four
     // noises (no state is wasted).
-    const Eigen::Matrix<double, 8, 8> state_cov = continuous_lyapunov<8>(f.a(), (pi * f.b() * f.b().transpose()).eval());
+    const Eigen::Matrix<double, 8, 8> state_cov =
+        continuous_lyapunov<8>(f.a(), (pi * f.b() * f.b().transpose()).eval());
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 8, 8>> eig(state_cov);
     CHECK(eig.eigenvalues().minCoeff() > 1e-9 * eig.eigenvalues().maxCoeff());
     // Only v–r and w–q are coupled (the two shared noises); every other pair is independent.
@@ -162,7 +164,7 @@ TEST_CASE("Held noise: the discrete stationary covariance differs from the conti
         const double rel = discrete(ch, ch) / continuous(ch, ch) - 1;
         std::printf(" %s %+.2e", channel_names[ch], rel);
         INFO("L = " << l << ", dt = " << dt << ", channel " << channel_names[ch]);
-        CHECK(rel < 0);                 // holding removes power above ~1/Δt
+        CHECK(rel < 0);  // holding removes power above ~1/Δt
         const double c_r = pi * p.speed / (3 * p.span);
         CHECK(std::abs(rel) < c_r * dt * c_r * dt / 4);
         if (dt < 0.02) CHECK(previous[ch] / rel == Approx(4).epsilon(0.05));

@@ -15,7 +15,7 @@ using Filter = GaussMarkovFilter<double>;
 namespace {
 GaussMarkovParameters<double> hover_parameters() {
   GaussMarkovParameters<double> p;
-  p.intensity << 5.0, 4.0, 3.0, 0.05, 0.04, 0.03;       // ft/s and rad/s
+  p.intensity << 5.0, 4.0, 3.0, 0.05, 0.04, 0.03;      // ft/s and rad/s
   p.correlation_time << 2.0, 1.5, 1.0, 0.5, 0.4, 0.3;  // s
   return p;
 }
@@ -65,7 +65,8 @@ TEST_CASE("Gauss-Markov stationary variance is sigma^2 (continuous) and sigma^2 
   const Filter f = Filter::create(p, 0.01).value;
   const Matrix6<double> q = pi * f.b() * f.b().transpose();
   const Matrix6<double> pc = continuous_lyapunov<6>(f.a(), q);
-  const Matrix6<double> pd = discrete_lyapunov<6>(f.phi(), (f.noise_variance() * f.gamma() * f.gamma().transpose()).eval());
+  const Matrix6<double> pd =
+      discrete_lyapunov<6>(f.phi(), (f.noise_variance() * f.gamma() * f.gamma().transpose()).eval());
   for (int i = 0; i < 6; ++i) {
     const double s2 = p.intensity(i) * p.intensity(i);
     const double x = 0.01 / (2 * p.correlation_time(i));

@@ -23,8 +23,8 @@ constexpr double f16_span = 30.0;    // ft: F-16 wing span (30 ft, without missi
 
 /// F-16 gusts at scale length L (ft) with the thunderstorm intensity of Eq. (55).
 inline DrydenParameters<double> f16_gust(double scale_length) {
-  return DrydenParameters<double>{f16_speed, scale_length,
-                                  thunderstorm_intensity(scale_length, UnitSystem::imperial), f16_span};
+  return DrydenParameters<double>{f16_speed, scale_length, thunderstorm_intensity(scale_length, UnitSystem::imperial),
+                                  f16_span};
 }
 
 /// Solves A P + P Aᵀ + Q = 0 (continuous Lyapunov) by (I ⊗ A + A ⊗ I) vec P = −vec Q.
@@ -35,7 +35,7 @@ Eigen::Matrix<double, N, N> continuous_lyapunov(const Eigen::Matrix<double, N, N
   const Eigen::MatrixXd id = Eigen::MatrixXd::Identity(N, N);
   for (int i = 0; i < N; ++i)
     for (int j = 0; j < N; ++j) k.block(i * N, j * N, N, N) += a(i, j) * id;  // A ⊗ I (column-major vec)
-  for (int i = 0; i < N; ++i) k.block(i * N, i * N, N, N) += a;              // I ⊗ A
+  for (int i = 0; i < N; ++i) k.block(i * N, i * N, N, N) += a;               // I ⊗ A
   const Eigen::VectorXd vq = Eigen::Map<const Eigen::VectorXd>(q.data(), N * N);
   const Eigen::VectorXd vp = k.partialPivLu().solve(-vq);
   Eigen::Matrix<double, N, N> p = Eigen::Map<const Eigen::Matrix<double, N, N>>(vp.data());
@@ -79,8 +79,10 @@ inline std::complex<double> specification_transfer(const DrydenParameters<double
   const double v = p.speed, l = p.scale_length, sigma = p.intensity, b = p.span;
   const double sqrt3 = std::sqrt(3.0);
   const auto h_u = sigma * std::sqrt(2 * v / (pi * l)) / (s + v / l);  // Eq. (54)
-  const auto h_vw = sigma * std::sqrt(l / (pi * v)) * (1.0 + sqrt3 * l * s / v) / ((1.0 + l * s / v) * (1.0 + l * s / v));
-  const auto h_p = sigma * std::sqrt(0.8 / v) * std::pow(pi / (4 * b), 1.0 / 6) / (std::cbrt(l) * (1.0 + 4 * b * s / (pi * v)));
+  const auto h_vw =
+      sigma * std::sqrt(l / (pi * v)) * (1.0 + sqrt3 * l * s / v) / ((1.0 + l * s / v) * (1.0 + l * s / v));
+  const auto h_p =
+      sigma * std::sqrt(0.8 / v) * std::pow(pi / (4 * b), 1.0 / 6) / (std::cbrt(l) * (1.0 + 4 * b * s / (pi * v)));
   switch (channel) {
     case 0: return h_u;
     case 1:

@@ -41,15 +41,15 @@ TEST_CASE("Noise streams are independent of how many channels are used (Dryden 4
   HeldNoiseSource<DrydenFilter<double>> four(3, 1, dryden);
   HeldNoiseSource<GaussMarkovFilter<double>> six(3, 1, gm);
   HeldNoiseSource<GaussMarkovFilter<double>> shifted(3, 1, gm, 4);  // channels 4..9
-  HeldNoiseSource<DrydenFilter<double>> tail(3, 1, dryden, 4);       // channels 4..7
+  HeldNoiseSource<DrydenFilter<double>> tail(3, 1, dryden, 4);      // channels 4..7
   for (int k = 0; k < 500; ++k) {
     const auto a = four.next();
     const auto b = six.next();
     const auto c = shifted.next();
     const auto d = tail.next();
-    CHECK(a == b.head<4>());               // u, v, w, p: the same noise in either model
-    CHECK(b.tail<2>() == c.head<2>());     // channels 4, 5
-    CHECK(c.head<4>() == d);               // channels 4..7
+    CHECK(a == b.head<4>());            // u, v, w, p: the same noise in either model
+    CHECK(b.tail<2>() == c.head<2>());  // channels 4, 5
+    CHECK(c.head<4>() == d);            // channels 4..7
   }
 }
 

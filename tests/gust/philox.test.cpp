@@ -27,11 +27,14 @@ struct KnownAnswer {
   Philox4x32::Counter expected;
 };
 constexpr KnownAnswer known_answers[3] = {
-    {{0x00000000, 0x00000000, 0x00000000, 0x00000000}, {0x00000000, 0x00000000},
+    {{0x00000000, 0x00000000, 0x00000000, 0x00000000},
+     {0x00000000, 0x00000000},
      {0x6627e8d5, 0xe169c58d, 0xbc57ac4c, 0x9b00dbd8}},
-    {{0xffffffff, 0xffffffff, 0xffffffff, 0xffffffff}, {0xffffffff, 0xffffffff},
+    {{0xffffffff, 0xffffffff, 0xffffffff, 0xffffffff},
+     {0xffffffff, 0xffffffff},
      {0x408f276d, 0x41c83b0e, 0xa20bc7c6, 0x6d5451fd}},
-    {{0x243f6a88, 0x85a308d3, 0x13198a2e, 0x03707344}, {0xa4093822, 0x299f31d0},  // digits of π
+    {{0x243f6a88, 0x85a308d3, 0x13198a2e, 0x03707344},
+     {0xa4093822, 0x299f31d0},  // digits of π
      {0xd16cfe09, 0x94fdcceb, 0x5001e420, 0x24126ea1}},
 };
 
@@ -108,7 +111,8 @@ TEST_CASE("Philox4x32-10 is bit-for-bit Random123's philox4x32 on 100 000 random
   int mismatches = 0;
   for (int i = 0; i < 100000; ++i) {
     const std::uint64_t a = rng.bits(), b = rng.bits(), c = rng.bits();
-    const Philox4x32::Counter ctr = {std::uint32_t(a), std::uint32_t(a >> 32), std::uint32_t(b), std::uint32_t(b >> 32)};
+    const Philox4x32::Counter ctr = {std::uint32_t(a), std::uint32_t(a >> 32), std::uint32_t(b),
+                                     std::uint32_t(b >> 32)};
     const Philox4x32::Key key = {std::uint32_t(c), std::uint32_t(c >> 32)};
     if (!same(Philox4x32::generate(ctr, key), reference(ctr, key))) ++mismatches;
   }
@@ -124,8 +128,10 @@ TEST_CASE("Portable log, sin, cos and cbrt agree with libm to a few ulp") {
     const double u = NormalStream::uniform(std::uint32_t(rng.bits()), std::uint32_t(rng.bits()));  // (0, 1]
     const double x = i % 2 == 0 ? u : std::ldexp(u, int(rng.uniform(-60, 60)));
     const double l = std::log(x);
-    if (l != 0) worst_log = std::max(worst_log, std::abs(detail::portable_log(x) - l) / (std::abs(l) * 0x1.0p-52));
-    else CHECK(detail::portable_log(x) == 0.0);
+    if (l != 0)
+      worst_log = std::max(worst_log, std::abs(detail::portable_log(x) - l) / (std::abs(l) * 0x1.0p-52));
+    else
+      CHECK(detail::portable_log(x) == 0.0);
     const double psi = rng.uniform(-0.7853981633974483, 0.7853981633974483);
     double s = 0, c = 0;
     detail::portable_sin_cos_quarter(psi, s, c);
@@ -134,8 +140,8 @@ TEST_CASE("Portable log, sin, cos and cbrt agree with libm to a few ulp") {
     const double y = std::ldexp(1 + u, int(rng.uniform(-300, 300)));
     worst_cbrt = std::max(worst_cbrt, std::abs(detail::portable_cbrt(y) - std::cbrt(y)) / (std::cbrt(y) * 0x1.0p-52));
   }
-  INFO("worst relative errors in ulp: log " << worst_log << ", sin " << worst_sin << ", cos " << worst_cos
-                                            << ", cbrt " << worst_cbrt);
+  INFO("worst relative errors in ulp: log " << worst_log << ", sin " << worst_sin << ", cos " << worst_cos << ", cbrt "
+                                            << worst_cbrt);
   CHECK(worst_log < 4);
   CHECK(worst_sin < 4);
   CHECK(worst_cos < 4);
@@ -239,11 +245,11 @@ TEST_CASE("NormalStream: channels, runs and seeds give different, uncorrelated s
   const int n = 100000;
   const std::vector<double> base = draws(NormalStream(1, 0, 0), n);
   const std::vector<std::vector<double>> others = {
-      draws(NormalStream(1, 0, 1), n),                  // next channel
-      draws(NormalStream(1, 1, 0), n),                  // next run
-      draws(NormalStream(2, 0, 0), n),                  // next seed
-      draws(NormalStream(1ull << 32, 0, 0), n),         // seed differing only in its high word
-      draws(NormalStream(1, 0, 0xffffffffu), n),        // far channel
+      draws(NormalStream(1, 0, 1), n),            // next channel
+      draws(NormalStream(1, 1, 0), n),            // next run
+      draws(NormalStream(2, 0, 0), n),            // next seed
+      draws(NormalStream(1ull << 32, 0, 0), n),   // seed differing only in its high word
+      draws(NormalStream(1, 0, 0xffffffffu), n),  // far channel
   };
   for (std::size_t k = 0; k < others.size(); ++k) {
     INFO("stream " << k);

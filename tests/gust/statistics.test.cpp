@@ -8,8 +8,8 @@
 // (checked, not assumed). All seeds are fixed: a run is deterministic, so a pass is reproducible.
 #include <catch2/catch.hpp>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <complex>
 #include <cstdio>
 #include <vector>
@@ -105,8 +105,8 @@ void check_variances(double scale_length, long steps) {
   // The coupled pairs: simulated covariances agree with Lyapunov within 4 standard errors.
   for (const auto& [i, j] : {std::pair<int, int>{4, 2}, std::pair<int, int>{5, 1}}) {
     const BatchEstimate e = covariance_entry(run, i, j);
-    INFO("covariance " << channel_names[i] << channel_names[j] << ": simulated " << e.mean << " +- "
-                       << e.standard_error << ", held-noise Lyapunov " << held(i, j));
+    INFO("covariance " << channel_names[i] << channel_names[j] << ": simulated " << e.mean << " +- " << e.standard_error
+                       << ", held-noise Lyapunov " << held(i, j));
     CHECK(std::abs(e.mean - held(i, j)) < 4 * e.standard_error);
   }
 }
@@ -149,7 +149,7 @@ TEST_CASE("Dryden sample PSD (Welch) follows |H(jw)|^2 at several frequencies, e
   const double dt = 0.01;
   const Filter f = make(p, dt);
   constexpr int segment = 4096, half = segment / 2, halves = 2048;  // 2048 halves = 2²² samples
-  const int bins[5] = {3, 10, 30, 100, 200};  // ω_k = 2πk/(MΔt) = 0.46, 1.5, 4.6, 15, 31 rad/s
+  const int bins[5] = {3, 10, 30, 100, 200};                        // ω_k = 2πk/(MΔt) = 0.46, 1.5, 4.6, 15, 31 rad/s
   std::vector<double> window(segment), cosine(5 * segment), sine(5 * segment);
   double window_power = 0;
   for (int n = 0; n < segment; ++n) {
@@ -186,9 +186,10 @@ TEST_CASE("Dryden sample PSD (Welch) follows |H(jw)|^2 at several frequencies, e
   }
   REQUIRE(segments == 2047);
   const double standard_error = std::sqrt((1 + 2 * 0.167 * 0.167) / segments);
-  std::printf("Dryden one-sided PSD, L = 500 ft, Welch (2047 half-overlapping Hann segments of 4096 samples)"
-              " vs |H(jw)|^2, relative difference (standard error %.3f):\n",
-              standard_error);
+  std::printf(
+      "Dryden one-sided PSD, L = 500 ft, Welch (2047 half-overlapping Hann segments of 4096 samples)"
+      " vs |H(jw)|^2, relative difference (standard error %.3f):\n",
+      standard_error);
   for (int ch = 0; ch < 6; ++ch) {
     std::printf("  %s:", channel_names[ch]);
     for (int b = 0; b < 5; ++b) {
@@ -219,16 +220,16 @@ TEST_CASE("Dryden statistics do not depend on the sample time: dt = 0.005 s vs 0
   for (int ch = 0; ch < 6; ++ch) {
     const BatchEstimate ea = covariance_entry(a, ch, ch), eb = covariance_entry(b, ch, ch);
     const BatchEstimate la = lagged_entry(a, ch), lb = lagged_entry(b, ch);
-    std::printf("  %s: variance %+.4f (+-%.4f) vs %+.4f (+-%.4f); held-noise analytic %+.5f vs %+.5f; "
-                "R(0.1 s)/R(0): %.4f vs %.4f\n",
-                channel_names[ch], ea.mean / continuous(ch, ch) - 1, ea.standard_error / continuous(ch, ch),
-                eb.mean / continuous(ch, ch) - 1, eb.standard_error / continuous(ch, ch),
-                held_fine(ch, ch) / continuous(ch, ch) - 1, held_coarse(ch, ch) / continuous(ch, ch) - 1,
-                la.mean / ea.mean, lb.mean / eb.mean);
+    std::printf(
+        "  %s: variance %+.4f (+-%.4f) vs %+.4f (+-%.4f); held-noise analytic %+.5f vs %+.5f; "
+        "R(0.1 s)/R(0): %.4f vs %.4f\n",
+        channel_names[ch], ea.mean / continuous(ch, ch) - 1, ea.standard_error / continuous(ch, ch),
+        eb.mean / continuous(ch, ch) - 1, eb.standard_error / continuous(ch, ch),
+        held_fine(ch, ch) / continuous(ch, ch) - 1, held_coarse(ch, ch) / continuous(ch, ch) - 1, la.mean / ea.mean,
+        lb.mean / eb.mean);
     const double bias = std::abs(held_fine(ch, ch) - held_coarse(ch, ch));
     INFO("channel " << channel_names[ch]);
-    CHECK(std::abs(ea.mean - eb.mean) <
-          4 * std::hypot(ea.standard_error, eb.standard_error) + bias);
+    CHECK(std::abs(ea.mean - eb.mean) < 4 * std::hypot(ea.standard_error, eb.standard_error) + bias);
     CHECK(std::abs(la.mean - lb.mean) < 4 * std::hypot(la.standard_error, lb.standard_error) + bias);
     // And each run matches its own held-noise variance (the deficit of p, q, r at 0.02 s is that
     // of holding white noise over Δt, predicted exactly, not an integration error).

@@ -32,12 +32,12 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 /// One `nlhinf linearize` call and the numbers it must have used, copied from the files it reads.
 struct Case {
-  std::string name;                // also the output file's name
-  std::string scenario;            // relative to the source tree
-  std::vector<std::string> sets;   // --set KEY=VALUE
-  double mass;                     // slug
+  std::string name;                   // also the output file's name
+  std::string scenario;               // relative to the source tree
+  std::vector<std::string> sets;      // --set KEY=VALUE
+  double mass;                        // slug
   InertiaComponents<double> inertia;  // slug ft^2, as printed in the vehicle file
-  V3 velocity, body_rate;          // Sigma0 (ft/s), Omega0 (rad/s)
+  V3 velocity, body_rate;             // Sigma0 (ft/s), Omega0 (rad/s)
 };
 
 // data/vehicles/f16.toml: mass 636.6 slug; Ixx 9496, Iyy 55814, Izz 63100, Ixz -982 (paper Sec. VII.C).
@@ -180,9 +180,8 @@ void check_against_central_differences(const Case& c) {
   M6 l_abs_a = M6::Zero(), l_abs_b = M6::Zero();
   l_abs_a.topLeftCorner<3, 3>() = abs_cross_matrix(trim.body_rate);
   l_abs_a.topRightCorner<3, 3>() = abs_cross_matrix(trim.velocity);
-  l_abs_a.bottomRightCorner<3, 3>() =
-      im_inv.cwiseAbs() * abs_cross_matrix(im.cwiseAbs() * trim.body_rate.cwiseAbs()) +
-      im_inv.cwiseAbs() * abs_cross_matrix(trim.body_rate) * im.cwiseAbs();
+  l_abs_a.bottomRightCorner<3, 3>() = im_inv.cwiseAbs() * abs_cross_matrix(im.cwiseAbs() * trim.body_rate.cwiseAbs()) +
+                                      im_inv.cwiseAbs() * abs_cross_matrix(trim.body_rate) * im.cwiseAbs();
   l_abs_b.topLeftCorner<3, 3>() = M3::Identity() / c.mass;
   l_abs_b.bottomRightCorner<3, 3>() = im_inv.cwiseAbs();
 
@@ -208,8 +207,8 @@ void check_against_central_differences(const Case& c) {
     differences(blocks[k].second, 2 * h, jac2, tol2);
     for (int i = 0; i < 6; ++i) {
       for (int j = 0; j < 6; ++j) {
-        INFO(blocks[k].first << "(" << i << "," << j << "): csv = " << csv[k](i, j) << ", central difference = "
-                             << jac(i, j) << ", tolerance = " << tol(i, j));
+        INFO(blocks[k].first << "(" << i << "," << j << "): csv = " << csv[k](i, j)
+                             << ", central difference = " << jac(i, j) << ", tolerance = " << tol(i, j));
         const double diff = std::fabs(csv[k](i, j) - jac(i, j));
         CHECK(diff <= tol(i, j));
         if (diff > 0) worst = std::max(worst, diff / tol(i, j));
@@ -244,26 +243,40 @@ void check_against_central_differences(const Case& c) {
 
 }  // namespace
 
-TEST_CASE("linearize F-16: the CSV has 108 entries, A, B1, B2 of Eq. (15) equal central differences of Eq. (14) "
-          "(f16_velocity_body_rate.toml)") {
-  check_against_central_differences({"f16", "data/scenarios/f16_velocity_body_rate.toml", {}, kF16Mass, kF16Inertia,
-                                     V3(500.0, 20.0, 2.0), V3(0.1, 0.1, 0.1)});  // trim: the scenario file
+TEST_CASE(
+    "linearize F-16: the CSV has 108 entries, A, B1, B2 of Eq. (15) equal central differences of Eq. (14) "
+    "(f16_velocity_body_rate.toml)") {
+  check_against_central_differences({"f16",
+                                     "data/scenarios/f16_velocity_body_rate.toml",
+                                     {},
+                                     kF16Mass,
+                                     kF16Inertia,
+                                     V3(500.0, 20.0, 2.0),
+                                     V3(0.1, 0.1, 0.1)});  // trim: the scenario file
 }
 
-TEST_CASE("linearize Lynx hover: A = 0, B1 = B2 = diag(I3/m, I_M^-1) with I_xz, equal to central differences of "
-          "Eq. (14) (lynx_hover.toml)") {
+TEST_CASE(
+    "linearize Lynx hover: A = 0, B1 = B2 = diag(I3/m, I_M^-1) with I_xz, equal to central differences of "
+    "Eq. (14) (lynx_hover.toml)") {
   check_against_central_differences(
       {"lynx_hover", "data/scenarios/lynx_hover.toml", {}, kLynxMass, kLynxInertia, V3::Zero(), V3::Zero()});
 }
 
-TEST_CASE("linearize Lynx in a turn: Omega0 != 0 and I_xz, A, B1, B2 equal central differences of Eq. (14) "
-          "(lynx_turning_flight.toml)") {
-  check_against_central_differences({"lynx_turning_flight", "tests/linearize/data/lynx_turning_flight.toml", {},
-                                     kLynxMass, kLynxInertia, V3(120.0, 8.0, -6.0), V3(0.05, 0.03, 0.2)});
+TEST_CASE(
+    "linearize Lynx in a turn: Omega0 != 0 and I_xz, A, B1, B2 equal central differences of Eq. (14) "
+    "(lynx_turning_flight.toml)") {
+  check_against_central_differences({"lynx_turning_flight",
+                                     "tests/linearize/data/lynx_turning_flight.toml",
+                                     {},
+                                     kLynxMass,
+                                     kLynxInertia,
+                                     V3(120.0, 8.0, -6.0),
+                                     V3(0.05, 0.03, 0.2)});
 }
 
-TEST_CASE("linearize Lynx, all products of inertia: --set I_xy, I_yz, A, B1, B2 equal central differences of Eq. (14) "
-          "(ERRATA 9 signs)") {
+TEST_CASE(
+    "linearize Lynx, all products of inertia: --set I_xy, I_yz, A, B1, B2 equal central differences of Eq. (14) "
+    "(ERRATA 9 signs)") {
   // I_xy, I_yz are invented (the Lynx is symmetric): they make every entry of I_M non-zero, so a
   // sign slip in any product of inertia shows.
   InertiaComponents<double> inertia = kLynxInertia;
@@ -272,5 +285,8 @@ TEST_CASE("linearize Lynx, all products of inertia: --set I_xy, I_yz, A, B1, B2 
   check_against_central_differences({"lynx_turning_flight_full_inertia",
                                      "tests/linearize/data/lynx_turning_flight.toml",
                                      {"vehicle.inertia.xy=150", "vehicle.inertia.yz=-80"},
-                                     kLynxMass, inertia, V3(120.0, 8.0, -6.0), V3(0.05, 0.03, 0.2)});
+                                     kLynxMass,
+                                     inertia,
+                                     V3(120.0, 8.0, -6.0),
+                                     V3(0.05, 0.03, 0.2)});
 }

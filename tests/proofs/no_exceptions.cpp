@@ -52,8 +52,8 @@ void run(const char* scalar, double tolerance) {
   const MassProperties<S> f16 =
       MassProperties<S>::create(S(636.6), InertiaComponents<S>{S(9496), S(55814), S(63100), S(0), S(-982), S(0)}).value;
   const MassProperties<S> lynx =
-      MassProperties<S>::create(S(295.6), InertiaComponents<S>{S(2041.1), S(10256.42), S(9005.61), S(0),
-                                                               S(-1500.9), S(0)})
+      MassProperties<S>::create(S(295.6),
+                                InertiaComponents<S>{S(2041.1), S(10256.42), S(9005.61), S(0), S(-1500.9), S(0)})
           .value;
   const Trim<S> f16_trim{Vector3<S>(S(500), S(20), S(2)), Vector3<S>(S(0.1), S(0.1), S(0.1))};
   const DesignWeights<S> w{S(2), S(1), S(1), S(1), S(1)};
@@ -73,8 +73,8 @@ void run(const char* scalar, double tolerance) {
   check_near(c_sigma_bound, 0.8164965809, tolerance, "Eq. (30a) bound on C_sigma", scalar);
   const S c_omega_bound = VelocityBodyRateMode<S>::c_omega_bound(body, trim, w, S(1.1) * c_sigma_bound);
   check_near(c_omega_bound, 3.310144041, 10 * tolerance, "Eq. (30b) bound on C_omega at 1.1 x Eq. (30a)", scalar);
-  const auto mode1 = VelocityBodyRateMode<S>::create(body, trim, w,
-                                                     ControlGains<S>{S(1.1) * c_sigma_bound, S(1.1) * c_omega_bound, S(0)});
+  const auto mode1 = VelocityBodyRateMode<S>::create(
+      body, trim, w, ControlGains<S>{S(1.1) * c_sigma_bound, S(1.1) * c_omega_bound, S(0)});
   check(mode1.ok(), "VelocityBodyRateMode::create above the bounds");
   check(mode1.value.certificate().negative_definite(), "Eq. (30) bounds make M of Eq. (28) negative definite");
   check(mode1.value.schur_test().negative_definite(), "Eq. (29) via Eq. (10) agrees");
@@ -98,8 +98,7 @@ void run(const char* scalar, double tolerance) {
       VelocityAttitudeMode<S>::c_omega_bound(body, level, w, S(1.1) * c_sigma_bound, c_omega_eps_bound);
   check_near(c_omega_bound2, 5.043510795, 10 * tolerance, "Eq. (43c) bound on C_omega (ERRATA 3)", scalar);
   const auto mode2 = VelocityAttitudeMode<S>::create(
-      body, level, w,
-      ControlGains<S>{S(1.1) * c_sigma_bound, S(1.1) * c_omega_bound2, S(1.1) * c_omega_eps_bound});
+      body, level, w, ControlGains<S>{S(1.1) * c_sigma_bound, S(1.1) * c_omega_bound2, S(1.1) * c_omega_eps_bound});
   check(mode2.ok(), "VelocityAttitudeMode::create above the bounds");
   check(mode2.value.certificate().negative_definite(), "Eq. (43) bounds make A of Eq. (42) negative definite");
   check(VelocityAttitudeMode<S>::create(body, trim, w, mode2.value.gains()).status == Status::trim_body_rate_not_zero,
@@ -146,7 +145,8 @@ void run(const char* scalar, double tolerance) {
   m.attitude = q;
   const Command<S> c = sampled.value.update(m);
   check(c.force == u3.template head<3>(), "sampled controller: the force is Eq. (52) at the sample");
-  check((c.status.bits & ControllerStatus::saturated_moment) != 0 && (c.status.bits & ControllerStatus::saturated_force) == 0,
+  check((c.status.bits & ControllerStatus::saturated_moment) != 0 &&
+            (c.status.bits & ControllerStatus::saturated_force) == 0,
         "sampled controller: the moment is clamped and flagged, the force not");
   check((c.moment.cwiseAbs().array() <= limits.moment.array()).all(), "sampled controller: |u_omega| <= limit");
   m.body_rate(0) = std::numeric_limits<S>::quiet_NaN();

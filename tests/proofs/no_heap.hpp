@@ -29,10 +29,10 @@ void eigen_assertion_failed(const char* expression, const char* file, int line) 
 
 /// What happened while the detector was armed.
 struct HeapReport {
-  long operator_new_calls = 0;     ///< any operator new / new[] overload
-  long operator_delete_calls = 0;  ///< any operator delete / delete[] overload (non-null pointer)
-  long eigen_heap_allocations = 0; ///< Eigen's aligned_malloc/realloc/conditional_aligned_malloc
-  std::size_t bytes = 0;           ///< bytes requested from operator new
+  long operator_new_calls = 0;      ///< any operator new / new[] overload
+  long operator_delete_calls = 0;   ///< any operator delete / delete[] overload (non-null pointer)
+  long eigen_heap_allocations = 0;  ///< Eigen's aligned_malloc/realloc/conditional_aligned_malloc
+  std::size_t bytes = 0;            ///< bytes requested from operator new
 
   [[nodiscard]] bool clean() const noexcept {
     return operator_new_calls == 0 && operator_delete_calls == 0 && eigen_heap_allocations == 0;
@@ -44,8 +44,8 @@ struct HeapReport {
 };
 
 namespace detail {
-void arm() noexcept;                   // reset the counters, forbid Eigen's heap, start counting
-HeapReport disarm() noexcept;          // stop counting, allow Eigen's heap again
+void arm() noexcept;           // reset the counters, forbid Eigen's heap, start counting
+HeapReport disarm() noexcept;  // stop counting, allow Eigen's heap again
 }  // namespace detail
 
 /// Makes p visible to the outside world (defined in another TU), so the optimizer cannot elide
@@ -62,5 +62,4 @@ HeapReport measure(F&& f) {
 
 }  // namespace nlhinf_proofs
 
-#define eigen_assert(x) \
-  ((x) ? static_cast<void>(0) : ::nlhinf_proofs::eigen_assertion_failed(#x, __FILE__, __LINE__))
+#define eigen_assert(x) ((x) ? static_cast<void>(0) : ::nlhinf_proofs::eigen_assertion_failed(#x, __FILE__, __LINE__))

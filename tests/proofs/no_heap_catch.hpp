@@ -29,5 +29,5 @@ inline void check_no_heap(const HeapReport& report, const char* statements, int 
 }
 }  // namespace nlhinf_proofs
 
-#define NLHINF_CHECK_NO_HEAP(...)                                                                    \
+#define NLHINF_CHECK_NO_HEAP(...) \
   ::nlhinf_proofs::check_no_heap(::nlhinf_proofs::measure([&] { __VA_ARGS__; }), #__VA_ARGS__, __LINE__)

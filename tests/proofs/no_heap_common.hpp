@@ -36,4 +36,3 @@ bool finite(S x) {
 }
 
 }  // namespace
-

@@ -30,8 +30,8 @@ TEMPLATE_TEST_CASE("control: velocity + body-rate mode (Sec. IV) allocates nothi
   Certificate<S, 6> certificate;
   SchurComplementTest<S> schur;
   S e = 0, h1_squared = 0, h1 = 0, lhs = 0, c_sigma_bound = 0, c_omega_bound = 0, accessors = 0;
-  NLHINF_CHECK_NO_HEAP(accessors = mode.body().mass() + mode.trim().velocity(0) + mode.weights().gamma +
-                                   mode.gains().c_sigma);
+  NLHINF_CHECK_NO_HEAP(accessors =
+                           mode.body().mass() + mode.trim().velocity(0) + mode.weights().gamma + mode.gains().c_sigma);
   NLHINF_CHECK_NO_HEAP(e = mode.lyapunov(x));
   NLHINF_CHECK_NO_HEAP(gradient = mode.lyapunov_gradient(x));
   NLHINF_CHECK_NO_HEAP(u = mode.control(x));
@@ -111,8 +111,8 @@ TEMPLATE_TEST_CASE("control: velocity + attitude mode (Sec. V) allocates nothing
   NLHINF_CHECK_NO_HEAP(margin = mode.lyapunov_positivity_margin());
   NLHINF_CHECK_NO_HEAP(c_omega_eps_bound = Mode::c_omega_eps_bound(w));
   NLHINF_CHECK_NO_HEAP(c_sigma_bound = Mode::c_sigma_bound(f16.body, w));
-  NLHINF_CHECK_NO_HEAP(c_omega_bound = Mode::c_omega_bound(f16.body, trim, w, S(1.1) * c_sigma_bound,
-                                                          c_omega_eps_bound));
+  NLHINF_CHECK_NO_HEAP(c_omega_bound =
+                           Mode::c_omega_bound(f16.body, trim, w, S(1.1) * c_sigma_bound, c_omega_eps_bound));
   CHECK(finite(accessors));
   CHECK(c_eta > S(0));
   CHECK(finite(e));
@@ -234,7 +234,8 @@ TEMPLATE_TEST_CASE("control: hover velocity loop (Sec. VI.B) allocates nothing",
   CHECK(c_sigma_bound == Approx(S(14.038)).epsilon(1e-4));
 }
 
-TEMPLATE_TEST_CASE("control: hover mode, both loops on the 6-DOF state, allocates nothing", "[no-heap]", NLHINF_PROOF_SCALAR) {
+TEMPLATE_TEST_CASE("control: hover mode, both loops on the 6-DOF state, allocates nothing", "[no-heap]",
+                   NLHINF_PROOF_SCALAR) {
   using S = TestType;
   using Mode = HoverMode<S>;
   const MassProperties<S> lynx = fx::lynx<S>();

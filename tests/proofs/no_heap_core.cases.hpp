@@ -47,10 +47,10 @@ TEMPLATE_TEST_CASE("core: mass properties and normalization allocate nothing", "
   NLHINF_CHECK_NO_HEAP(unit_trim = n.normalize(fx::f16_trim<S>()));
   NLHINF_CHECK_NO_HEAP(barred = n.normalize(fx::paper_gains<S>()));
   NLHINF_CHECK_NO_HEAP(physical = n.to_physical(barred));
-  NLHINF_CHECK_NO_HEAP(factors[0] = n.mass(); factors[1] = n.length(); factors[2] = n.speed();
-                       factors[3] = n.time(); factors[4] = n.velocity(); factors[5] = n.rate();
-                       factors[6] = n.force(); factors[7] = n.moment(); factors[8] = n.inertia();
-                       factors[9] = n.gain_sigma(); factors[10] = n.gain_eta() / n.gain_omega_eps());
+  NLHINF_CHECK_NO_HEAP(factors[0] = n.mass(); factors[1] = n.length(); factors[2] = n.speed(); factors[3] = n.time();
+                       factors[4] = n.velocity(); factors[5] = n.rate(); factors[6] = n.force();
+                       factors[7] = n.moment(); factors[8] = n.inertia(); factors[9] = n.gain_sigma();
+                       factors[10] = n.gain_eta() / n.gain_omega_eps());
   CHECK(unit_body.mass() == Approx(S(1)));
   CHECK(unit_body.inertia_norm() == Approx(S(1)));
   CHECK(unit_trim.velocity(0) == Approx(S(1)));
@@ -58,7 +58,8 @@ TEMPLATE_TEST_CASE("core: mass properties and normalization allocate nothing", "
   for (const S f : factors) CHECK(std::isfinite(f));
 }
 
-TEMPLATE_TEST_CASE("core: rigid-body dynamics, trim and linearization allocate nothing", "[no-heap]", NLHINF_PROOF_SCALAR) {
+TEMPLATE_TEST_CASE("core: rigid-body dynamics, trim and linearization allocate nothing", "[no-heap]",
+                   NLHINF_PROOF_SCALAR) {
   using S = TestType;
   const MassProperties<S> body = fx::f16<S>();
   const Trim<S> trim = fx::f16_trim<S>();
@@ -89,7 +90,8 @@ TEMPLATE_TEST_CASE("core: rigid-body dynamics, trim and linearization allocate n
   CHECK(s(0, 1) == -sigma(2));
 }
 
-TEMPLATE_TEST_CASE("core: attitude (Euler 3-2-1, quaternion, DCM, geodesic metric) allocates nothing", "[no-heap]", NLHINF_PROOF_SCALAR) {
+TEMPLATE_TEST_CASE("core: attitude (Euler 3-2-1, quaternion, DCM, geodesic metric) allocates nothing", "[no-heap]",
+                   NLHINF_PROOF_SCALAR) {
   using S = TestType;
   const Euler321<S> angles{S(0.5), S(0.2), S(-0.35)};
   const Vector3<S> omega(S(0.1), S(-0.2), S(0.3));
@@ -109,8 +111,8 @@ TEMPLATE_TEST_CASE("core: attitude (Euler 3-2-1, quaternion, DCM, geodesic metri
   NLHINF_CHECK_NO_HEAP(d_matrix = geodesic_distance(dcm_quaternion));
   NLHINF_CHECK_NO_HEAP(unit = normalize_quaternion((S(3) * q).eval()));
   NLHINF_CHECK_NO_HEAP(zero = normalize_quaternion(Quaternion<S>::Zero().eval()));
-  NLHINF_CHECK_NO_HEAP(not_finite = normalize_quaternion(
-                           Quaternion<S>::Constant(std::numeric_limits<S>::infinity()).eval()));
+  NLHINF_CHECK_NO_HEAP(not_finite =
+                           normalize_quaternion(Quaternion<S>::Constant(std::numeric_limits<S>::infinity()).eval()));
   CHECK(identity(0) == S(1));
   CHECK(back.roll == Approx(angles.roll).margin(1e-5));
   CHECK((dcm_euler - dcm_quaternion).cwiseAbs().maxCoeff() < S(1e-5));
@@ -121,7 +123,8 @@ TEMPLATE_TEST_CASE("core: attitude (Euler 3-2-1, quaternion, DCM, geodesic metri
   CHECK(not_finite.status == Status::zero_quaternion);
 }
 
-TEMPLATE_TEST_CASE("core: weights, gains, HJPDI, certificates and Schur test allocate nothing", "[no-heap]", NLHINF_PROOF_SCALAR) {
+TEMPLATE_TEST_CASE("core: weights, gains, HJPDI, certificates and Schur test allocate nothing", "[no-heap]",
+                   NLHINF_PROOF_SCALAR) {
   using S = TestType;
   const DesignWeights<S> w = fx::paper_weights<S>();
   DesignWeights<S> bad = w;

@@ -2,8 +2,8 @@
 // entry point of core/ and control/ runs without touching the heap. One TU per scalar, so each
 // TU instantiates the core once and the two compile in parallel.
 #define NLHINF_PROOF_SCALAR double
-#include "no_heap_core.cases.hpp"
 #include "no_heap_control.cases.hpp"
+#include "no_heap_core.cases.hpp"
 #include "no_heap_sampled.cases.hpp"
 
 #include <new>
@@ -32,7 +32,7 @@ TEST_CASE("the heap detector sees operator new, operator delete and Eigen's heap
     blocks[1] = ::operator new[](48);
     blocks[2] = ::operator new(16, std::nothrow);
     blocks[3] = ::operator new[](16, std::nothrow);
-    blocks[4] = ::operator new(128, std::align_val_t{64});
+    blocks[4] = ::operator new (128, std::align_val_t{64});
     blocks[5] = ::operator new[](256, std::align_val_t{128}, std::nothrow);
     for (void* b : blocks) nlhinf_proofs::escape(b);
   });
@@ -43,7 +43,7 @@ TEST_CASE("the heap detector sees operator new, operator delete and Eigen's heap
     ::operator delete[](blocks[1]);
     ::operator delete(blocks[2], std::nothrow);
     ::operator delete[](blocks[3], std::nothrow);
-    ::operator delete(blocks[4], std::align_val_t{64});
+    ::operator delete (blocks[4], std::align_val_t{64});
     ::operator delete[](blocks[5], std::align_val_t{128}, std::nothrow);
   });
   CHECK(direct_delete.operator_delete_calls == 6);

@@ -8,7 +8,8 @@
 
 #include <cstdint>
 
-TEMPLATE_TEST_CASE("gust: Philox, NormalStream and HeldNoiseSource allocate nothing", "[no-heap]", NLHINF_PROOF_SCALAR) {
+TEMPLATE_TEST_CASE("gust: Philox, NormalStream and HeldNoiseSource allocate nothing", "[no-heap]",
+                   NLHINF_PROOF_SCALAR) {
   using S = TestType;
   Philox4x32::Counter block{};
   NLHINF_CHECK_NO_HEAP(block = Philox4x32::generate({1, 2, 3, 4}, {5, 6}));
@@ -29,7 +30,8 @@ TEMPLATE_TEST_CASE("gust: Philox, NormalStream and HeldNoiseSource allocate noth
   CHECK(n.norm() > S(0));
 }
 
-TEMPLATE_TEST_CASE("gust: matrix exponential, Dryden and Gauss-Markov filters allocate nothing", "[no-heap]", NLHINF_PROOF_SCALAR) {
+TEMPLATE_TEST_CASE("gust: matrix exponential, Dryden and Gauss-Markov filters allocate nothing", "[no-heap]",
+                   NLHINF_PROOF_SCALAR) {
   using S = TestType;
   using Dryden = DrydenFilter<S>;
   using GaussMarkov = GaussMarkovFilter<S>;

@@ -36,7 +36,8 @@ void check_close(const A& a, const B& b, double tolerance = 1e-12) {
 
 }  // namespace
 
-TEST_CASE("ClosedLoop: the plant is Eq. (14), and each mode's own dynamics (Eqs. 16, 35) with its law and the gust's d") {
+TEST_CASE(
+    "ClosedLoop: the plant is Eq. (14), and each mode's own dynamics (Eqs. 16, 35) with its law and the gust's d") {
   Random rng(14);
   SECTION("mode 1, F-16, Dryden (Eq. 56)") {
     const Design d = f16_design();
@@ -50,12 +51,12 @@ TEST_CASE("ClosedLoop: the plant is Eq. (14), and each mode's own dynamics (Eqs.
       const V6 dist = gust_disturbance(d.body, d.trim, V3(d.trim.velocity + s), V3(d.trim.body_rate + w),
                                        loop.gust().filter().output(x.segment<8>(6)));
       check_close(loop.disturbance(x), dist);
-      check_close(f.head<6>(), loop.law().mode().dynamics(Mode1Law::state(s, w), u, dist));     // Eq. (16)
+      check_close(f.head<6>(), loop.law().mode().dynamics(Mode1Law::state(s, w), u, dist));  // Eq. (16)
       const auto r = perturbation_dynamics(d.body, d.trim, s, w, V3(u.head<3>() + dist.head<3>()),
-                                           V3(u.tail<3>() + dist.tail<3>()));                 // Eq. (14)
+                                           V3(u.tail<3>() + dist.tail<3>()));  // Eq. (14)
       check_close(f.segment<3>(0), r.velocity);
       check_close(f.segment<3>(3), r.body_rate);
-      check_close(f.segment<8>(6), loop.gust().filter().derivative(x.segment<8>(6), n));       // Eq. (54)
+      check_close(f.segment<8>(6), loop.gust().filter().derivative(x.segment<8>(6), n));  // Eq. (54)
     }
   }
   SECTION("mode 2, F-16, Gauss-Markov force and moment") {
@@ -72,7 +73,7 @@ TEST_CASE("ClosedLoop: the plant is Eq. (14), and each mode's own dynamics (Eqs.
       const auto expected = loop.law().mode().dynamics(xm, loop.law().mode().control(xm), dist);  // Eq. (35)
       check_close(f.segment<3>(0), expected.segment<3>(0));
       check_close(f.segment<3>(3), expected.segment<3>(7));
-      check_close(f.segment<3>(7), expected.segment<3>(3));  // dε/dt
+      check_close(f.segment<3>(7), expected.segment<3>(3));                          // dε/dt
       CHECK(std::abs(f(6) - expected(6)) <= 1e-12 * expected.segment<4>(3).norm());  // dη/dt
     }
   }
@@ -82,7 +83,8 @@ TEST_CASE("ClosedLoop: the plant is Eq. (14), and each mode's own dynamics (Eqs.
     const auto alone = make_loop(d, hover_velocity_law, sim::NoGust<double>());
     for (int i = 0; i < 50; ++i) {
       const auto x = random_state(both, rng, 100, 1);
-      const auto xm = make_attitude_state(V3(x.segment<3>(0)), Quaternion<double>(x.segment<4>(6)), V3(x.segment<3>(3)));
+      const auto xm =
+          make_attitude_state(V3(x.segment<3>(0)), Quaternion<double>(x.segment<4>(6)), V3(x.segment<3>(3)));
       const auto& mode = both.law().mode();
       const auto expected = mode.dynamics(xm, mode.control(xm), V6::Zero());  // Eq. (35) with Σ0 = 0
       const auto f = both.derivative(x, {});
@@ -99,7 +101,9 @@ TEST_CASE("ClosedLoop: the plant is Eq. (14), and each mode's own dynamics (Eqs.
   }
 }
 
-TEST_CASE("ClosedLoop: samples give the mode's E and h1, and the normalized E_bar, h1_bar and z_bar of the normalized problem (Sec. VII.B, Eq. 58)") {
+TEST_CASE(
+    "ClosedLoop: samples give the mode's E and h1, and the normalized E_bar, h1_bar and z_bar of the normalized "
+    "problem (Sec. VII.B, Eq. 58)") {
   Random rng(58);
   const Design d = f16_design(Gains::bounds, true);
   const auto loop = make_loop(d, mode2_law, f16_dryden(d, 500));

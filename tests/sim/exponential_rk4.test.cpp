@@ -101,7 +101,8 @@ TEST_CASE("ExponentialBlock: e^M, phi-functions and the ETDRK4 weights of a scal
   }
 }
 
-TEST_CASE("exponential_rk4: the gust filters (linear, input held) come out exact: equal to their held-input discretization") {
+TEST_CASE(
+    "exponential_rk4: the gust filters (linear, input held) come out exact: equal to their held-input discretization") {
   const Design d = f16_design();
   const auto loop = make_loop(d, mode1_law, f16_dryden(d, 1750));
   const auto etd = sim::ExponentialRk4<Mode1Dryden>::create(loop, 0.01);
@@ -119,11 +120,13 @@ TEST_CASE("exponential_rk4: the gust filters (linear, input held) come out exact
     scale = std::max(scale, xg.cwiseAbs().maxCoeff());
   }
   WARN("exponential_rk4 gust states vs the exact held-input discretization over 20 s: " << worst / scale
-                                                                                          << " relative");
+                                                                                        << " relative");
   CHECK(worst <= 1e-12 * scale);  // rounding of 2000 steps (each ~1e-16 relative), with margin
 }
 
-TEST_CASE("exponential_rk4: one step per 0.01 s hold is stable on the stiff certified F-16 loop, where RK4 with one step is not") {
+TEST_CASE(
+    "exponential_rk4: one step per 0.01 s hold is stable on the stiff certified F-16 loop, where RK4 with one step is "
+    "not") {
   const Design d = f16_design();
   const auto loop = make_loop(d, mode1_law, f16_dryden(d, 1750));
   const auto x0 = zero_state(loop);
@@ -134,7 +137,8 @@ TEST_CASE("exponential_rk4: one step per 0.01 s hold is stable on the stiff cert
   CHECK(!rk4.report.ok());
 }
 
-TEST_CASE("exponential_rk4 converges to CVODE (rtol 1e-10) at fourth order as the steps per hold double (F-16, Dryden)") {
+TEST_CASE(
+    "exponential_rk4 converges to CVODE (rtol 1e-10) at fourth order as the steps per hold double (F-16, Dryden)") {
   const Design d = f16_design();
   const auto loop = make_loop(d, mode1_law, f16_dryden(d, 1750));
   const auto x0 = zero_state(loop);
@@ -158,7 +162,9 @@ TEST_CASE("exponential_rk4 converges to CVODE (rtol 1e-10) at fourth order as th
   }
 }
 
-TEST_CASE("exponential_rk4, one step per hold, 60-s F-16 Dryden run: sigma within 3e-6 and the metric integrals within 3e-4 of CVODE at rtol 1e-10") {
+TEST_CASE(
+    "exponential_rk4, one step per hold, 60-s F-16 Dryden run: sigma within 3e-6 and the metric integrals within 3e-4 "
+    "of CVODE at rtol 1e-10") {
   // The accuracy the sweep statistics get (docs/simulation.md, "Integrators"): rms h1 and the L2
   // gain are square roots of these integrals, so within half their relative error (≤ 1.5e-4),
   // two orders below the seed-to-seed scatter of a 120-s run (≈ 1 %). omega, kept tiny by the
@@ -176,17 +182,20 @@ TEST_CASE("exponential_rk4, one step per hold, 60-s F-16 Dryden run: sigma withi
   const auto& end_ref = reference.x.back();
   double final_integrals = 0;
   for (int i = 0; i < 4; ++i)
-    final_integrals = std::max(final_integrals, std::abs(end(Mode1Dryden::quadrature_index + i) / end_ref(Mode1Dryden::quadrature_index + i) - 1));
-  WARN("exponential_rk4, 1 step per hold, 60 s: relative error sigma " << sigma << ", omega " << omega
-                                                                       << ", quadratures " << quadratures
-                                                                       << ", integrals at 60 s " << final_integrals);
+    final_integrals =
+        std::max(final_integrals,
+                 std::abs(end(Mode1Dryden::quadrature_index + i) / end_ref(Mode1Dryden::quadrature_index + i) - 1));
+  WARN("exponential_rk4, 1 step per hold, 60 s: relative error sigma "
+       << sigma << ", omega " << omega << ", quadratures " << quadratures << ", integrals at 60 s " << final_integrals);
   CHECK(sigma < 3e-6);
   CHECK(omega < 1e-3);
   CHECK(quadratures < 3e-4);
   CHECK(final_integrals < 3e-4);
 }
 
-TEST_CASE("exponential_rk4 in the attitude modes under disturbance from the trim: mode 2 (F-16, Dryden) and hover (Lynx, Gauss-Markov), one step per hold") {
+TEST_CASE(
+    "exponential_rk4 in the attitude modes under disturbance from the trim: mode 2 (F-16, Dryden) and hover (Lynx, "
+    "Gauss-Markov), one step per hold") {
   // The linearization is at the trim, so the method is accurate near it (gust runs from x(0) = 0);
   // far from it (Fig. 6) the remainder is large and stiff: deterministic runs use CVODE.
   const auto check = [](const auto& loop, const char* name, double sigma_bound, double omega_bound, double q_bound,
@@ -216,7 +225,9 @@ TEST_CASE("exponential_rk4 in the attitude modes under disturbance from the trim
   check(make_loop(lynx, hover_law, hover_gauss_markov()), "hover (Lynx, Gauss-Markov)", 2e-9, 2e-8, 1e-13, 5e-5);
 }
 
-TEST_CASE("exponential_rk4: the gust-by-gust terms of Eq. (56) make nearly all of its omega error (F-16, Dryden, 1 step per hold)") {
+TEST_CASE(
+    "exponential_rk4: the gust-by-gust terms of Eq. (56) make nearly all of its omega error (F-16, Dryden, 1 step per "
+    "hold)") {
   // docs/performance.md ("60-s run"): why one step per hold leaves omega at 7.5e-4 relative
   // error. The same run with Eq. (56) altered (AlteredDryden) against CVODE at rtol 1e-10.
   const Design d = f16_design();
@@ -224,12 +235,12 @@ TEST_CASE("exponential_rk4: the gust-by-gust terms of Eq. (56) make nearly all o
   const auto [sigma0, omega0] = etd_error_2s(d, dryden);
   const auto [sigma1, omega1] = etd_error_2s(d, AlteredDryden<1>(dryden.filter()));
   const auto [sigma2, omega2] = etd_error_2s(d, AlteredDryden<2>(dryden.filter()));
-  WARN("relative error at 1 step per hold over 2 s: Eq. (56) as printed sigma " << sigma0 << ", omega " << omega0
-       << "; without the gust-by-gust terms sigma " << sigma1 << ", omega " << omega1
+  WARN("relative error at 1 step per hold over 2 s: Eq. (56) as printed sigma "
+       << sigma0 << ", omega " << omega0 << "; without the gust-by-gust terms sigma " << sigma1 << ", omega " << omega1
        << "; linear in the gust at the trim sigma " << sigma2 << ", omega " << omega2);
-  CHECK(omega0 > 1e-4);          // measured 7.5e-4
-  CHECK(omega1 < omega0 / 50);   // measured 6.1e-6: 124 times smaller
-  CHECK(sigma1 < sigma0 / 2);    // measured 4.6e-7 vs 1.7e-6
-  CHECK(omega2 < 1e-8);          // measured 6.8e-10: exact but for the vehicle's own nonlinearity
+  CHECK(omega0 > 1e-4);         // measured 7.5e-4
+  CHECK(omega1 < omega0 / 50);  // measured 6.1e-6: 124 times smaller
+  CHECK(sigma1 < sigma0 / 2);   // measured 4.6e-7 vs 1.7e-6
+  CHECK(omega2 < 1e-8);         // measured 6.8e-10: exact but for the vehicle's own nonlinearity
   CHECK(sigma2 < 1e-8);
 }

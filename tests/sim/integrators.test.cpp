@@ -52,7 +52,8 @@ double tolerance_units(const Trajectory<Loop>& a, const Trajectory<Loop>& b, dou
 
 }  // namespace
 
-TEST_CASE("rk4_hold converges to CVODE (rtol 1e-10) at fourth order as the substeps double (F-16, Dryden, certified gains)") {
+TEST_CASE(
+    "rk4_hold converges to CVODE (rtol 1e-10) at fourth order as the substeps double (F-16, Dryden, certified gains)") {
   const auto loop = f16_gust_loop();
   const auto x0 = zero_state(loop);
   const auto reference = simulate(loop, x0, cvode_options(sim::Method::adams, 2, 0.01, 0.01, 1e-10, 1e-15));
@@ -74,7 +75,9 @@ TEST_CASE("rk4_hold converges to CVODE (rtol 1e-10) at fourth order as the subst
   }
 }
 
-TEST_CASE("Tolerance study (F-16, Dryden L_w = 1750 ft, 60 s): halving rtol moves the trajectory by less than the tolerance, Adams and BDF agree, the default rk4_hold is within 1e-6") {
+TEST_CASE(
+    "Tolerance study (F-16, Dryden L_w = 1750 ft, 60 s): halving rtol moves the trajectory by less than the tolerance, "
+    "Adams and BDF agree, the default rk4_hold is within 1e-6") {
   const auto loop = f16_gust_loop();
   const auto x0 = zero_state(loop);
   const auto& reference = reference_60s();
@@ -95,9 +98,9 @@ TEST_CASE("Tolerance study (F-16, Dryden L_w = 1750 ft, 60 s): halving rtol move
   const double adams_bdf = tolerance_units(adams, bdf, rtol, atol);
   WARN("CVODE rtol " << rtol << ", atol " << atol << ", in units of (rtol max|x_i| + atol): halving rtol moves the "
                      << "trajectory by " << halving << "; Adams vs reference " << adams_error << ", BDF vs reference "
-                     << bdf_error << ", Adams vs BDF " << adams_bdf << " (steps: Adams " << adams.report.statistics.steps
-                     << ", BDF " << bdf.report.statistics.steps << ", reference " << reference.report.statistics.steps
-                     << ")");
+                     << bdf_error << ", Adams vs BDF " << adams_bdf << " (steps: Adams "
+                     << adams.report.statistics.steps << ", BDF " << bdf.report.statistics.steps << ", reference "
+                     << reference.report.statistics.steps << ")");
   CHECK(halving < 30);
   CHECK(adams_error < 30);
   CHECK(bdf_error < 30);
@@ -118,7 +121,8 @@ TEST_CASE("Tolerance study (F-16, Dryden L_w = 1750 ft, 60 s): halving rtol move
   CHECK(st.steps > 6000);
 }
 
-TEST_CASE("Outputs do not change the trajectory: states at common times agree exactly, interior outputs within tolerance") {
+TEST_CASE(
+    "Outputs do not change the trajectory: states at common times agree exactly, interior outputs within tolerance") {
   const auto loop = f16_gust_loop();
   const auto x0 = zero_state(loop);
   for (const sim::Method m : {sim::Method::adams, sim::Method::rk4_hold}) {
@@ -142,7 +146,8 @@ TEST_CASE("Outputs do not change the trajectory: states at common times agree ex
     tight.method = sim::Method::adams;
     const auto c = simulate(loop, x0, tight);
     const double sigma = block_error(b, c, 0, 3), omega = block_error(b, c, 3, 3);
-    INFO((m == sim::Method::adams ? "adams" : "rk4_hold") << ": interior outputs, sigma " << sigma << ", omega " << omega);
+    INFO((m == sim::Method::adams ? "adams" : "rk4_hold")
+         << ": interior outputs, sigma " << sigma << ", omega " << omega);
     CHECK(sigma < 1e-5);
     CHECK(omega < 1e-5);
   }
@@ -152,8 +157,8 @@ TEST_CASE("Reproducibility: the same seed gives the same trajectory bit for bit,
   const auto loop = f16_gust_loop();
   const auto x0 = zero_state(loop);
   for (const sim::Method m : {sim::Method::rk4_hold, sim::Method::adams}) {
-    const auto o = m == sim::Method::rk4_hold ? rk4_options(18, 1, 0.01, 0.01)
-                                              : cvode_options(m, 1, 0.01, 0.01, 1e-8, 1e-10);
+    const auto o =
+        m == sim::Method::rk4_hold ? rk4_options(18, 1, 0.01, 0.01) : cvode_options(m, 1, 0.01, 0.01, 1e-8, 1e-10);
     const auto a = simulate(loop, x0, o, 7), b = simulate(loop, x0, o, 7), c = simulate(loop, x0, o, 8);
     REQUIRE(a.report.ok());
     CHECK(a.x == b.x);
@@ -182,12 +187,14 @@ struct NotANumber : BlowUp {
 template <class System>
 sim::SimulationReport run_system(const System& s, sim::SimulationOptions o) {
   typename System::State x(1.0);
-  return sim::simulate<false>(s, x, o, [] { return typename System::Noise(); }, [](double, const typename System::State&) {});
+  return sim::simulate<false>(
+      s, x, o, [] { return typename System::Noise(); }, [](double, const typename System::State&) {});
 }
 
 }  // namespace
 
-TEST_CASE("Integrator failures come back as a status with the time reached and CVODE's flag, never an exception or abort") {
+TEST_CASE(
+    "Integrator failures come back as a status with the time reached and CVODE's flag, never an exception or abort") {
   SECTION("step budget (simulation.max_steps = 10)") {
     const auto loop = f16_gust_loop();
     for (const sim::Method m : {sim::Method::adams, sim::Method::bdf, sim::Method::rk4_hold}) {
@@ -196,7 +203,8 @@ TEST_CASE("Integrator failures come back as a status with the time reached and C
       o.cvode.max_steps = 10;
       auto x = zero_state(loop);
       HeldNoiseSource<DrydenFilterd> source(1, 0, loop.gust().filter());
-      const auto r = sim::simulate<false>(loop, x, o, [&] { return source.next(); }, [](double, const Mode1Dryden::State&) {});
+      const auto r = sim::simulate<false>(
+          loop, x, o, [&] { return source.next(); }, [](double, const Mode1Dryden::State&) {});
       INFO("time reached " << r.time << ", flag " << r.flag << ", message " << r.message);
       CHECK(r.status == sim::IntegrationStatus::too_many_steps);
       CHECK(r.time > 0);

@@ -16,7 +16,8 @@ namespace {
 
 template <class Loop>
 void check_loop(const Loop& loop) {
-  typename Loop::State x = loop.initial_state(V3(10, -5, 2), V3(0.1, -0.05, 0.02), Quaternion<double>(0.9, 0.1, 0.3, 0.2));
+  typename Loop::State x =
+      loop.initial_state(V3(10, -5, 2), V3(0.1, -0.05, 0.02), Quaternion<double>(0.9, 0.1, 0.3, 0.2));
   typename Loop::State dx = Loop::State::Zero();
   typename Loop::Noise n = Loop::Noise::Constant(1.0);
   typename Loop::Sample s;
@@ -40,7 +41,10 @@ void check_loop(const Loop& loop) {
 
 }  // namespace
 
-TEST_CASE("sim: the closed-loop right-hand side, samples, rk4_hold and exponential_rk4 allocate nothing (every law, every gust model)", "[no-heap]") {
+TEST_CASE(
+    "sim: the closed-loop right-hand side, samples, rk4_hold and exponential_rk4 allocate nothing (every law, every "
+    "gust model)",
+    "[no-heap]") {
   const Design f16 = f16_design();
   const Design f16_attitude = f16_design(Gains::bounds, true);
   const Design lynx = lynx_design();
@@ -66,7 +70,8 @@ void check_sampled_loop(const sim::ClosedLoop<Law, Gust>& loop) {
   REQUIRE(controller.ok());
   Loop sampled;
   NLHINF_CHECK_NO_HEAP(sampled = Loop(loop, controller.value, 200.0));
-  typename Loop::State x = sampled.initial_state(V3(10, -5, 2), V3(0.1, -0.05, 0.02), Quaternion<double>(0.9, 0.1, 0.3, 0.2));
+  typename Loop::State x =
+      sampled.initial_state(V3(10, -5, 2), V3(0.1, -0.05, 0.02), Quaternion<double>(0.9, 0.1, 0.3, 0.2));
   typename Loop::State dx = Loop::State::Zero();
   const typename Loop::Noise n = Loop::Noise::Constant(1.0);
   typename Loop::Sample s;
@@ -84,7 +89,9 @@ void check_sampled_loop(const sim::ClosedLoop<Law, Gust>& loop) {
 }
 }  // namespace
 
-TEST_CASE("sim: the sampled-data loop's sample-and-hold, right-hand side and rk4_hold allocate nothing (every mode law)", "[no-heap]") {
+TEST_CASE(
+    "sim: the sampled-data loop's sample-and-hold, right-hand side and rk4_hold allocate nothing (every mode law)",
+    "[no-heap]") {
   const Design f16 = f16_design();
   const Design f16_attitude = f16_design(Gains::bounds, true);
   const Design lynx = lynx_design();

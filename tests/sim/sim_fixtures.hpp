@@ -134,17 +134,19 @@ Trajectory<Loop> simulate(const Loop& loop, const typename Loop::State& x0, cons
   };
   if constexpr (Loop::gust_size > 0) {
     HeldNoiseSource<typename Loop::GustType::Filter> source(seed, 0, loop.gust().filter());
-    tr.report = sim::simulate<with_exponential>(loop, x, o, [&] { return source.next(); }, sink);
+    tr.report = sim::simulate<with_exponential>(
+        loop, x, o, [&] { return source.next(); }, sink);
   } else {
-    tr.report = sim::simulate<with_exponential>(loop, x, o, [] { return typename Loop::Noise(); }, sink);
+    tr.report = sim::simulate<with_exponential>(
+        loop, x, o, [] { return typename Loop::Noise(); }, sink);
   }
   return tr;
 }
 
 /// simulate() with the exponential_rk4 path compiled in.
 template <class Loop>
-Trajectory<Loop> simulate_exponential(const Loop& loop, const typename Loop::State& x0,
-                                      const sim::SimulationOptions& o, std::uint64_t seed = 1) {
+Trajectory<Loop> simulate_exponential(const Loop& loop, const typename Loop::State& x0, const sim::SimulationOptions& o,
+                                      std::uint64_t seed = 1) {
   return simulate<Loop, true>(loop, x0, o, seed);
 }
 

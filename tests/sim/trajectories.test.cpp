@@ -14,13 +14,13 @@ using V3 = Vector3<double>;
 namespace {
 
 /// The exact decay rate Cσ/(ρu² m_s) of ‖σ‖ when ω does not enter ‖σ‖.
-double decay_rate(const Design& d) {
-  return d.physical.c_sigma / (d.weights.rho_u * d.weights.rho_u * d.body.mass());
-}
+double decay_rate(const Design& d) { return d.physical.c_sigma / (d.weights.rho_u * d.weights.rho_u * d.body.mass()); }
 
 }  // namespace
 
-TEST_CASE("Lynx hover velocity loop alone (Fig. 7): |sigma(t)| = |sigma(0)| exp(-C_sigma t/(rho_u^2 m)) to integrator tolerance") {
+TEST_CASE(
+    "Lynx hover velocity loop alone (Fig. 7): |sigma(t)| = |sigma(0)| exp(-C_sigma t/(rho_u^2 m)) to integrator "
+    "tolerance") {
   // Eq. (50a) with u_σ of Eq. (52) and d = 0: d‖σ‖²/dt = 2σᵀ(−S(ω)σ − Cσσ/(ρu² m)) = −2Cσ‖σ‖²/(ρu² m),
   // since σᵀS(ω)σ = 0 (Eq. 8e) whatever the (uncontrolled) ω does: an exact solution.
   const Design d = lynx_design();
@@ -40,7 +40,9 @@ TEST_CASE("Lynx hover velocity loop alone (Fig. 7): |sigma(t)| = |sigma(0)| exp(
   CHECK(worst < 1e-8);  // ~1000 steps at rtol 1e-10
 }
 
-TEST_CASE("Fig. 7: the uncontrolled attitude is torque-free, so rotational energy and |I_M Omega| are conserved (and |q| stays 1)") {
+TEST_CASE(
+    "Fig. 7: the uncontrolled attitude is torque-free, so rotational energy and |I_M Omega| are conserved (and |q| "
+    "stays 1)") {
   // u_ω = 0, d = 0, Ω0 = 0: I_M dΩ/dt = −Ω × I_M Ω, whose integrals are ½ΩᵀI_MΩ and ‖I_M Ω‖; the
   // attitude q follows Eq. (34) and is never re-normalized in a CVODE run without holds.
   const Design d = lynx_design();
@@ -60,8 +62,8 @@ TEST_CASE("Fig. 7: the uncontrolled attitude is torque-free, so rotational energ
     angle = std::max(angle, geodesic_distance(Quaternion<double>(x.segment<4>(6))));
   }
   WARN("torque-free Lynx over 20 s: energy error " << energy_error << ", |I_M Omega| error " << momentum_error
-                                                    << ", max | |q| - 1 | " << drift << ", max attitude angle "
-                                                    << angle * 180 / 3.141592653589793 << " deg");
+                                                   << ", max | |q| - 1 | " << drift << ", max attitude angle "
+                                                   << angle * 180 / 3.141592653589793 << " deg");
   CHECK(energy_error < 1e-8);
   CHECK(momentum_error < 1e-8);
   CHECK(drift < 1e-8);
@@ -69,7 +71,9 @@ TEST_CASE("Fig. 7: the uncontrolled attitude is torque-free, so rotational energ
   CHECK(tr.x.back().head<3>().norm() < 1e-6);  // while the velocity loop has converged
 }
 
-TEST_CASE("Mode 1 (Eq. 31) with omega(0) = 0: omega stays exactly 0 and |sigma| decays as exp(-C_sigma t/(rho_u^2 m)) (F-16)") {
+TEST_CASE(
+    "Mode 1 (Eq. 31) with omega(0) = 0: omega stays exactly 0 and |sigma| decays as exp(-C_sigma t/(rho_u^2 m)) "
+    "(F-16)") {
   // With ω = 0 and d = 0, Eq. (14b) gives dω/dt = 0 (u_ω = 0), and Eq. (14a) is
   // dσ/dt = −S(Ω0)σ − Cσσ/(ρu² m): a rotation (‖σ‖ unchanged) times the decay.
   for (const Gains gains : {Gains::bounds, Gains::paper}) {
@@ -140,7 +144,9 @@ void check_lyapunov_decreases(const Loop& loop, const char* name, double duratio
 
 }  // namespace
 
-TEST_CASE("Lemma 1, Fig. 6: the Lyapunov function decreases monotonically from 20 far initial conditions, every mode (gains 1.1 x bounds, d = 0)") {
+TEST_CASE(
+    "Lemma 1, Fig. 6: the Lyapunov function decreases monotonically from 20 far initial conditions, every mode (gains "
+    "1.1 x bounds, d = 0)") {
   SECTION("mode 1, F-16, Eq. (25)") {
     check_lyapunov_decreases(make_loop(f16_design(), mode1_law, sim::NoGust<double>()), "mode 1", 1.0);
   }
@@ -161,7 +167,7 @@ namespace {
 
 struct Dissipation {
   double worst_margin;  ///< max over t of [Ē + ½∫z̄ᵀz̄ − ½γ²∫d̄ᵀd̄] / (½γ²∫d̄ᵀd̄) (< 0: the inequality holds)
-  double l2_gain;       ///< sqrt(∫z̄ᵀz̄ / ∫d̄ᵀd̄) at the end
+  double l2_gain;  ///< sqrt(∫z̄ᵀz̄ / ∫d̄ᵀd̄) at the end
 };
 
 template <class Loop>
@@ -184,7 +190,9 @@ Dissipation dissipation(const Loop& loop, const sim::SimulationOptions& o, std::
 
 }  // namespace
 
-TEST_CASE("Theorem 1 / Lemma 1: E(x(t)) + 1/2 int z'z <= 1/2 gamma^2 int d'd at every output time under Dryden gusts from x(0) = 0 (normalized units), so the L2 gain < gamma") {
+TEST_CASE(
+    "Theorem 1 / Lemma 1: E(x(t)) + 1/2 int z'z <= 1/2 gamma^2 int d'd at every output time under Dryden gusts from "
+    "x(0) = 0 (normalized units), so the L2 gain < gamma") {
   // With the certificate negative definite, dĒ/dt̄ ≤ −½z̄ᵀz̄ + ½γ²d̄ᵀd̄ for every disturbance (the
   // completion of squares in Lemma 1's proof), whatever d is; integrated from Ē(0) = 0.
   const Design d = f16_design();
@@ -208,7 +216,9 @@ TEST_CASE("Theorem 1 / Lemma 1: E(x(t)) + 1/2 int z'z <= 1/2 gamma^2 int d'd at 
   }
 }
 
-TEST_CASE("Sec. VII.D: the empirical L2 gain of the paper's printed gains (they violate the bounds: nothing is guaranteed), reported") {
+TEST_CASE(
+    "Sec. VII.D: the empirical L2 gain of the paper's printed gains (they violate the bounds: nothing is guaranteed), "
+    "reported") {
   const Design d = f16_design(Gains::paper);
   for (const double length : {100.0, 500.0, 1750.0}) {
     const auto loop = make_loop(d, mode1_law, f16_dryden(d, length));
@@ -220,23 +230,26 @@ TEST_CASE("Sec. VII.D: the empirical L2 gain of the paper's printed gains (they 
   }
 }
 
-TEST_CASE("Attitude re-normalization: q is rescaled at every hold boundary only, so |q| - 1 stays within one hold's integration error") {
+TEST_CASE(
+    "Attitude re-normalization: q is rescaled at every hold boundary only, so |q| - 1 stays within one hold's "
+    "integration error") {
   // Eq. (34) keeps ‖q‖ = 1 exactly; an integrator drifts it by its local error. With holds (a
   // gust, or rk4_hold) q is re-normalized at every boundary; a CVODE run without holds never is.
   const Design d = f16_design(Gains::bounds, true);
   const auto gusty = make_loop(d, mode2_law, f16_dryden(d, 1750.0));
-  const auto x0 = gusty.initial_state(V3(50, -20, 10), V3(0.2, -0.1, 0.1), quaternion_from_euler(Euler321<double>{0.5, 0.2, -0.3}));
+  const auto x0 =
+      gusty.initial_state(V3(50, -20, 10), V3(0.2, -0.1, 0.1), quaternion_from_euler(Euler321<double>{0.5, 0.2, -0.3}));
   double drift_holds = 0;
   for (const auto& x : simulate(gusty, x0, rk4_options(40, 2.0, 0.01, 0.01)).x)
     drift_holds = std::max(drift_holds, std::abs(x.segment<4>(6).norm() - 1));
   const auto calm = make_loop(d, mode2_law, sim::NoGust<double>());
-  const auto y0 = calm.initial_state(V3(50, -20, 10), V3(0.2, -0.1, 0.1), quaternion_from_euler(Euler321<double>{0.5, 0.2, -0.3}));
+  const auto y0 =
+      calm.initial_state(V3(50, -20, 10), V3(0.2, -0.1, 0.1), quaternion_from_euler(Euler321<double>{0.5, 0.2, -0.3}));
   double drift_free = 0;
   for (const auto& x : simulate(calm, y0, cvode_options(sim::Method::bdf, 2.0, 0.01, 0, 1e-8, 1e-10)).x)
     drift_free = std::max(drift_free, std::abs(x.segment<4>(6).norm() - 1));
-  WARN("max | |q| - 1 |: rk4_hold with re-normalization every 0.01 s hold " << drift_holds
-                                                                            << ", CVODE BDF rtol 1e-8 without holds "
-                                                                            << drift_free);
+  WARN("max | |q| - 1 |: rk4_hold with re-normalization every 0.01 s hold "
+       << drift_holds << ", CVODE BDF rtol 1e-8 without holds " << drift_free);
   CHECK(drift_holds < 1e-7);  // one hold's drift at most (the outputs precede the re-normalization)
   CHECK(drift_free < 1e-7);   // a few rtol over the whole run
 }

@@ -17,9 +17,9 @@ namespace nlhinf::test {
 /// F-16 of Sec. VII.C: m_s = 636.6 slug, Ixx 9496, Iyy 55 814, Izz 63 100, Ixz −982 slug·ft².
 template <class Scalar = double>
 MassProperties<Scalar> f16() {
-  return MassProperties<Scalar>::create(Scalar(636.6),
-                                        InertiaComponents<Scalar>{Scalar(9496), Scalar(55814), Scalar(63100),
-                                                                  Scalar(0), Scalar(-982), Scalar(0)})
+  return MassProperties<Scalar>::create(
+             Scalar(636.6),
+             InertiaComponents<Scalar>{Scalar(9496), Scalar(55814), Scalar(63100), Scalar(0), Scalar(-982), Scalar(0)})
       .value;
 }
 
@@ -27,10 +27,9 @@ MassProperties<Scalar> f16() {
 /// Izz 9005.61, Ixz −1500.9 slug·ft².
 template <class Scalar = double>
 MassProperties<Scalar> lynx() {
-  return MassProperties<Scalar>::create(Scalar(295.6),
-                                        InertiaComponents<Scalar>{Scalar(2041.1), Scalar(10256.42),
-                                                                  Scalar(9005.61), Scalar(0), Scalar(-1500.9),
-                                                                  Scalar(0)})
+  return MassProperties<Scalar>::create(
+             Scalar(295.6), InertiaComponents<Scalar>{Scalar(2041.1), Scalar(10256.42), Scalar(9005.61), Scalar(0),
+                                                      Scalar(-1500.9), Scalar(0)})
       .value;
 }
 

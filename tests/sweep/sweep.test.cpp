@@ -60,7 +60,8 @@ TEST_CASE("sweep: --shard accepts K/N with 1 <= K <= N and refuses anything else
   }
 }
 
-TEST_CASE("sweep: every point is the run of the scenario with that value, seed and design, and designs are computed once") {
+TEST_CASE(
+    "sweep: every point is the run of the scenario with that value, seed and design, and designs are computed once") {
   const std::vector<Override> shorter{{"simulation.duration", "1.0"}};
   SweepOptions options;
   options.jobs = 2;
@@ -104,7 +105,8 @@ TEST_CASE("sweep: every point is the run of the scenario with that value, seed a
 TEST_CASE("sweep: a point whose integration fails is a row with status integrator_failure and empty numbers") {
   SweepOptions options;
   options.jobs = 2;
-  const SweepResult r = compute_sweep(kScenario, {{"simulation.duration", "1.0"}, {"simulation.max_steps", "10"}}, options);
+  const SweepResult r =
+      compute_sweep(kScenario, {{"simulation.duration", "1.0"}, {"simulation.max_steps", "10"}}, options);
   REQUIRE(r.integrator_failures == 12);
   REQUIRE(r.messages.size() == 12);
   REQUIRE(r.messages[0].find("t = ") != std::string::npos);

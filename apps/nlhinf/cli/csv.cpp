@@ -48,8 +48,7 @@ std::string csv_field(std::string_view text) {
   return out + '"';
 }
 
-void add_standard_metadata(CsvTable& table, std::string_view scenario_path,
-                           const std::vector<std::string>& overrides) {
+void add_standard_metadata(CsvTable& table, std::string_view scenario_path, const std::vector<std::string>& overrides) {
   table.add_comment("nlhinf " NLHINF_VERSION_STRING);
   table.add_comment("scenario: " + std::string(scenario_path));
   for (const std::string& o : overrides) table.add_comment("set: " + o);

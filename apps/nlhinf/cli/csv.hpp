@@ -39,7 +39,6 @@ class CsvTable {
 
 /// The standard metadata lines of every nlhinf CSV: `# nlhinf X.Y.Z`, `# scenario: PATH`, and
 /// `# set: KEY=VALUE` for each command-line override, in order.
-void add_standard_metadata(CsvTable& table, std::string_view scenario_path,
-                           const std::vector<std::string>& overrides);
+void add_standard_metadata(CsvTable& table, std::string_view scenario_path, const std::vector<std::string>& overrides);
 
 }  // namespace nlhinf::cli

@@ -13,19 +13,19 @@ namespace nlhinf::cli {
 /// Exit statuses of `nlhinf` (CONTRACT.md, "Exit codes").
 enum class ExitCode : int {
   ok = 0,
-  failure = 1,             ///< anything else (including "not available in this version yet")
-  usage = 2,               ///< command-line usage
-  invalid_scenario = 3,    ///< parse, schema or value error in a scenario (or vehicle) file
-  design_infeasible = 4,   ///< no gains satisfy the design constraint
-  numerical_failure = 5,   ///< the integrator (or another numerical method) failed
-  file_io = 6,             ///< a file could not be read or written
+  failure = 1,            ///< anything else (including "not available in this version yet")
+  usage = 2,              ///< command-line usage
+  invalid_scenario = 3,   ///< parse, schema or value error in a scenario (or vehicle) file
+  design_infeasible = 4,  ///< no gains satisfy the design constraint
+  numerical_failure = 5,  ///< the integrator (or another numerical method) failed
+  file_io = 6,            ///< a file could not be read or written
 };
 
 /// Where a value came from: a position in a TOML file, or a `--set KEY=VALUE` override.
 struct Location {
-  std::string file;         ///< the file as the user named it, or "--set KEY" for an override
-  std::size_t line = 0;     ///< 1-based; 0 when there is no position (a command-line override)
-  std::size_t column = 0;   ///< 1-based
+  std::string file;        ///< the file as the user named it, or "--set KEY" for an override
+  std::size_t line = 0;    ///< 1-based; 0 when there is no position (a command-line override)
+  std::size_t column = 0;  ///< 1-based
   /// "FILE:LINE:COL", or just `file` when there is no position.
   [[nodiscard]] std::string str() const;
 };

@@ -197,8 +197,7 @@ void write_file_atomically(const std::string& destination, std::string_view cont
   fs::path folder = dest.parent_path();
   if (folder.empty()) folder = ".";
   std::random_device random;
-  const fs::path temporary =
-      folder / ("." + dest.filename().string() + ".tmp." + std::to_string(random()));
+  const fs::path temporary = folder / ("." + dest.filename().string() + ".tmp." + std::to_string(random()));
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) fail(destination, "cannot create a temporary file in its folder");

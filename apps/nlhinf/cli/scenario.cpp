@@ -77,9 +77,9 @@ std::string_view name_of(IntegrationMethod m) noexcept {
 
 GainUse gains_used_by(Mode m) noexcept {
   switch (m) {
-    case Mode::velocity_body_rate: return {true, true, false};  // Eq. (31)
-    case Mode::velocity_attitude: return {true, true, true};    // Eq. (45)
-    case Mode::hover: return {true, true, true};                // Eqs. (48), (52)
+    case Mode::velocity_body_rate: return {true, true, false};    // Eq. (31)
+    case Mode::velocity_attitude: return {true, true, true};      // Eq. (45)
+    case Mode::hover: return {true, true, true};                  // Eqs. (48), (52)
     case Mode::hover_velocity_only: return {true, false, false};  // Eq. (52)
     case Mode::open_loop: return {false, false, false};
   }
@@ -100,8 +100,8 @@ Override parse_override(std::string_view text) {
     return s;
   };
   if (eq == std::string_view::npos || trim(text.substr(0, eq)).empty())
-    throw Error(ExitCode::usage, "--set expects KEY=VALUE, e.g. --set controller.gamma=2.5 (got '" +
-                                     std::string(text) + "')");
+    throw Error(ExitCode::usage,
+                "--set expects KEY=VALUE, e.g. --set controller.gamma=2.5 (got '" + std::string(text) + "')");
   return Override{std::string(trim(text.substr(0, eq))), std::string(trim(text.substr(eq + 1)))};
 }
 
@@ -343,8 +343,7 @@ std::string inertia_matrix_message(const KeySpec& spec, const toml::node& n) {
   const auto product = [](double x) { return format_number(x == 0 ? 0.0 : -x); };
   return expected + " (got a 3x3 matrix; write it as inertia = { xx = " + format_number(m[0][0]) +
          ", yy = " + format_number(m[1][1]) + ", zz = " + format_number(m[2][2]) + ", xy = " + product(m[0][1]) +
-         ", xz = " + product(m[0][2]) + ", yz = " + product(m[1][2]) +
-         " }: the products enter I_M with a minus sign)";
+         ", xz = " + product(m[0][2]) + ", yz = " + product(m[1][2]) + " }: the products enter I_M with a minus sign)";
 }
 
 /// Records every key of `table` under `prefix`; reports unknown keys (and, in a vehicle file,
@@ -431,7 +430,7 @@ class Reader {
     if (invalid(key)) return;
     const KeySpec* spec = find_key(key);
     std::string text = spec != nullptr && spec->kind == ValueKind::table ? "required table is missing (expected "
-                                                                          : "required key is missing (expected ";
+                                                                         : "required key is missing (expected ";
     text += why.empty() && spec != nullptr ? describe_expected(*spec) : std::string(why);
     problem(key, text + ")");
   }
@@ -445,12 +444,12 @@ class Reader {
     return read<double>(key, [](const toml::node& n, const KeySpec& s, double& v) { return read_number(n, s, v); });
   }
   std::optional<std::int64_t> integer(std::string_view key) {
-    return read<std::int64_t>(key,
-                              [](const toml::node& n, const KeySpec& s, std::int64_t& v) { return read_integer(n, s, v); });
+    return read<std::int64_t>(
+        key, [](const toml::node& n, const KeySpec& s, std::int64_t& v) { return read_integer(n, s, v); });
   }
   std::optional<std::string> string(std::string_view key) {
-    return read<std::string>(key,
-                             [](const toml::node& n, const KeySpec& s, std::string& v) { return read_string(n, s, v); });
+    return read<std::string>(
+        key, [](const toml::node& n, const KeySpec& s, std::string& v) { return read_string(n, s, v); });
   }
   /// Reads an array of 3 numbers into `out` (unchanged unless it returns true).
   bool vector3(std::string_view key, Vector3<double>& out) {
@@ -599,8 +598,8 @@ void validate_vehicle(Reader& r, Scenario& s) {
       return;
     }
     const Vector3<double> values = detail::symmetric_eigenvalues(inertia_matrix(v.inertia));
-    const std::string matrix = " (I_M = [[xx, -xy, -xz], [-xy, yy, -yz], [-xz, -yz, zz]] has eigenvalues " +
-                               format_vector(values);
+    const std::string matrix =
+        " (I_M = [[xx, -xy, -xz], [-xy, yy, -yz], [-xz, -yz, zz]] has eigenvalues " + format_vector(values);
     // MassProperties also refuses a positive but numerically singular I_M (I_M^-1 is then noise).
     const bool positive = values(0) > 0;
     r.problem_at(inertia_location(r), "vehicle.inertia",
@@ -675,8 +674,7 @@ void validate_controller(Reader& r, Scenario& s, bool trim_ok) {
   const bool designs = mode && *mode != Mode::open_loop;
   const auto weight = [&](const char* key, bool required, double fallback) -> std::optional<double> {
     if (!r.present(key)) {
-      if (required)
-        r.missing(key, "a number > 0; mode " + std::string(name_of(*mode)) + " needs it");
+      if (required) r.missing(key, "a number > 0; mode " + std::string(name_of(*mode)) + " needs it");
       return required ? std::nullopt : std::optional<double>(fallback);
     }
     return r.number(key);
@@ -700,8 +698,9 @@ void validate_controller(Reader& r, Scenario& s, bool trim_ok) {
         r.problem(key, "controller.mode = \"open_loop\" has no control law to sample or saturate (u = 0): remove " +
                            std::string(key) + " or choose a mode");
   } else if (r.present("controller.limits") && !r.present("controller.sample_rate")) {
-    r.problem("controller.limits", "saturation limits belong to the sampled-data controller: give "
-                                   "controller.sample_rate (Hz) too (the continuous law of the paper is unbounded)");
+    r.problem("controller.limits",
+              "saturation limits belong to the sampled-data controller: give "
+              "controller.sample_rate (Hz) too (the continuous law of the paper is unbounded)");
   }
 
   if (designs && weights_ok) {
@@ -714,10 +713,11 @@ void validate_controller(Reader& r, Scenario& s, bool trim_ok) {
   // The trim each mode is derived for (Sec. III.B, III.C).
   if (trim_ok || r.present("trim.velocity")) {
     const Trim<double>& t = s.trim.trim;
-    if (*mode == Mode::velocity_attitude && r.node("trim.body_rate") != nullptr && trim_ok &&
-        !t.body_rate.isZero(0.0))
-      r.problem("trim.body_rate", "controller.mode = \"velocity_attitude\" needs trim.body_rate = [0, 0, 0] "
-                                  "(Omega0 = 0, Sec. III.B) (got " + format_vector(t.body_rate) + ")");
+    if (*mode == Mode::velocity_attitude && r.node("trim.body_rate") != nullptr && trim_ok && !t.body_rate.isZero(0.0))
+      r.problem("trim.body_rate",
+                "controller.mode = \"velocity_attitude\" needs trim.body_rate = [0, 0, 0] "
+                "(Omega0 = 0, Sec. III.B) (got " +
+                    format_vector(t.body_rate) + ")");
     if ((*mode == Mode::hover || *mode == Mode::hover_velocity_only) && trim_ok) {
       if (!t.velocity.isZero(0.0))
         r.problem("trim.velocity", "controller.mode = \"" + mode_name +
@@ -740,7 +740,8 @@ void validate_controller(Reader& r, Scenario& s, bool trim_ok) {
         r.missing(key, "a number > 0; mode " + mode_name + " with design = \"given\" uses it");
       } else if (value && !(*value > 0)) {
         r.problem(key, "expected a number > 0 for mode " + mode_name +
-                           " (E > 0 needs every gain positive, Eqs. 25, 39, 47, 51) (got " + format_number(*value) + ")");
+                           " (E > 0 needs every gain positive, Eqs. 25, 39, 47, 51) (got " + format_number(*value) +
+                           ")");
       }
     };
     need(use.c_sigma, "controller.c_sigma", c.c_sigma);
@@ -777,21 +778,25 @@ void validate_gust(Reader& r, Scenario& s, bool trim_ok) {
   if (*model == GustModel::dryden) {
     // Fig. 2: the filters need the span b, L_w and the airspeed V_t = |Sigma0| > 0.
     if (!r.present("vehicle.span"))
-      r.missing("vehicle.span", "a number > 0: the wing span b (ft or m) the Dryden gust filters of Fig. 2 need "
-                                "(gust.model = \"dryden\")");
+      r.missing("vehicle.span",
+                "a number > 0: the wing span b (ft or m) the Dryden gust filters of Fig. 2 need "
+                "(gust.model = \"dryden\")");
     if (!r.present("gust.scale_length"))
       r.missing("gust.scale_length", "a number > 0: the turbulence scale length L_w (ft or m) of the Dryden filters");
     if (trim_ok && !(s.trim.trim.velocity.norm() > 0))
-      r.problem("gust.model", "the Dryden gust model is undefined at hover: its filters need the airspeed "
-                              "V_t = |trim.velocity| > 0 (got |Sigma0| = 0; ERRATA 13); use gust.model = "
-                              "\"gauss_markov\" (body-axis force and moment disturbances) there");
+      r.problem("gust.model",
+                "the Dryden gust model is undefined at hover: its filters need the airspeed "
+                "V_t = |trim.velocity| > 0 (got |Sigma0| = 0; ERRATA 13); use gust.model = "
+                "\"gauss_markov\" (body-axis force and moment disturbances) there");
   } else if (*model == GustModel::gauss_markov) {
     if (!r.present("gust.force_intensity"))
-      r.missing("gust.force_intensity", "an array of 3 numbers >= 0: the rms disturbance force [d_x, d_y, d_z] "
-                                        "(lbf or N) of gust.model = \"gauss_markov\"");
+      r.missing("gust.force_intensity",
+                "an array of 3 numbers >= 0: the rms disturbance force [d_x, d_y, d_z] "
+                "(lbf or N) of gust.model = \"gauss_markov\"");
     if (!r.present("gust.moment_intensity"))
-      r.missing("gust.moment_intensity", "an array of 3 numbers >= 0: the rms disturbance moment [d_l, d_m, d_n] "
-                                         "(ft*lbf or N*m) of gust.model = \"gauss_markov\"");
+      r.missing("gust.moment_intensity",
+                "an array of 3 numbers >= 0: the rms disturbance moment [d_l, d_m, d_n] "
+                "(ft*lbf or N*m) of gust.model = \"gauss_markov\"");
     if (!r.present("gust.correlation_time"))
       r.missing("gust.correlation_time", "a number > 0: the correlation time (s) of the gauss_markov disturbances");
   }
@@ -816,8 +821,9 @@ void validate_simulation(Reader& r, Scenario& s) {
   sim.max_steps = r.integer("simulation.max_steps");
   sim.initial_step = r.number("simulation.initial_step");
   if (s.controller.sample_rate && sim.method && *sim.method == IntegrationMethod::exponential_rk4)
-    r.problem("simulation.method", "exponential_rk4 linearizes the continuous law about the trim and cannot integrate "
-                                   "the sampled-data controller (controller.sample_rate): use rk4_hold, adams or bdf");
+    r.problem("simulation.method",
+              "exponential_rk4 linearizes the continuous law about the trim and cannot integrate "
+              "the sampled-data controller (controller.sample_rate): use rk4_hold, adams or bdf");
   if (sim.duration && sim.output_step && *sim.output_step > *sim.duration)
     r.problem("simulation.output_step", "must not exceed simulation.duration = " + format_number(*sim.duration) +
                                             " (got " + format_number(*sim.output_step) + ")");
@@ -842,10 +848,10 @@ void validate_simulation(Reader& r, Scenario& s) {
   if (const std::optional<double>& rate = s.controller.sample_rate) {
     const double samples = *sim.duration * *rate;
     if (samples > kMaxPoints)
-      r.problem("controller.sample_rate", "simulation.duration x controller.sample_rate = " + format_number(*sim.duration) +
-                                              " s x " + format_number(*rate) + " Hz is " + approximately(samples) +
-                                              " controller samples; at most " + format_number(kMaxPoints) +
-                                              " are supported");
+      r.problem("controller.sample_rate",
+                "simulation.duration x controller.sample_rate = " + format_number(*sim.duration) + " s x " +
+                    format_number(*rate) + " Hz is " + approximately(samples) + " controller samples; at most " +
+                    format_number(kMaxPoints) + " are supported");
   }
   if (s.gust.model != GustModel::none) check_grid("gust.sample_time", s.gust.sample_time, 0.01, "noise holds");
 }
@@ -862,8 +868,8 @@ void validate_sweep(Reader& r, Scenario& s) {
   } else if (const auto p = r.string("sweep.parameter")) {
     swept = find_key(*p);
     if (swept == nullptr) {
-      r.problem("sweep.parameter", "expected the path of a scalar scenario key (got unknown key \"" + clipped(*p) + "\"; " +
-                                       unknown_key_hint(*p, true, true) + ")");
+      r.problem("sweep.parameter", "expected the path of a scalar scenario key (got unknown key \"" + clipped(*p) +
+                                       "\"; " + unknown_key_hint(*p, true, true) + ")");
     } else if (!swept->sweepable) {
       r.problem("sweep.parameter", "expected the path of a scalar key that can be swept (got \"" + *p +
                                        "\", which is " + describe_expected(*swept) + ")");
@@ -888,42 +894,42 @@ void validate_sweep(Reader& r, Scenario& s) {
   } else if (swept != nullptr) {
     const KeySpec& spec = *swept;
     ok = r.for_each_element("sweep.values", [&](const toml::node& e) -> std::string {
-           std::string message;
-           if (spec.kind == ValueKind::number) {
-             double x = 0;
-             message = read_number(e, spec, x);
-             if (message.empty()) sweep.values.emplace_back(x);
-           } else if (spec.kind == ValueKind::integer) {
-             std::int64_t x = 0;
-             message = read_integer(e, spec, x);
-             if (message.empty()) sweep.values.emplace_back(x);
-           } else {
-             std::string x;
-             message = read_string(e, spec, x);
-             if (message.empty()) sweep.values.emplace_back(x);
-           }
-           return message.empty() ? message : message + ", as " + std::string(spec.path) + " takes";
-         }) && ok;
+      std::string message;
+      if (spec.kind == ValueKind::number) {
+        double x = 0;
+        message = read_number(e, spec, x);
+        if (message.empty()) sweep.values.emplace_back(x);
+      } else if (spec.kind == ValueKind::integer) {
+        std::int64_t x = 0;
+        message = read_integer(e, spec, x);
+        if (message.empty()) sweep.values.emplace_back(x);
+      } else {
+        std::string x;
+        message = read_string(e, spec, x);
+        if (message.empty()) sweep.values.emplace_back(x);
+      }
+      return message.empty() ? message : message + ", as " + std::string(spec.path) + " takes";
+    }) && ok;
   }
 
   if (r.present("sweep.seeds")) {
     ok = r.for_each_element("sweep.seeds", [&](const toml::node& e) -> std::string {
-           const auto* i = e.as_integer();
-           if (i == nullptr || i->get() < 0) return "expected an integer >= 0 (got " + describe_node(e) + ")";
-           sweep.seeds.push_back(i->get());
-           return {};
-         }) && ok;
+      const auto* i = e.as_integer();
+      if (i == nullptr || i->get() < 0) return "expected an integer >= 0 (got " + describe_node(e) + ")";
+      sweep.seeds.push_back(i->get());
+      return {};
+    }) && ok;
   }
   if (r.present("sweep.designs")) {
     const KeySpec& spec = *find_key("sweep.designs");
     ok = r.for_each_element("sweep.designs", [&](const toml::node& e) -> std::string {
-           const auto* str = e.as_string();
-           if (str == nullptr || !is_choice(spec, str->get()))
-             return "expected one of the design methods (got " + describe_node(e) + ")";
-           const auto it = std::find(spec.choices.begin(), spec.choices.end(), str->get());
-           sweep.designs.push_back(static_cast<DesignMethod>(it - spec.choices.begin()));
-           return {};
-         }) && ok;
+      const auto* str = e.as_string();
+      if (str == nullptr || !is_choice(spec, str->get()))
+        return "expected one of the design methods (got " + describe_node(e) + ")";
+      const auto it = std::find(spec.choices.begin(), spec.choices.end(), str->get());
+      sweep.designs.push_back(static_cast<DesignMethod>(it - spec.choices.begin()));
+      return {};
+    }) && ok;
   }
   if (ok) s.sweep = std::move(sweep);
 }
@@ -950,8 +956,7 @@ std::string unrepresentable_scale(const Scenario& s, const Normalizationd& n) {
   const double mass = std::abs(std::log10(s.vehicle.mass));
   const double inertia = std::abs(std::log10(s.vehicle.body.inertia_norm()));
   const double speed = std::abs(std::log10(s.trim.reference_speed));
-  if (speed >= mass && speed >= inertia)
-    return s.trim.reference_speed_given ? "trim.reference_speed" : "trim.velocity";
+  if (speed >= mass && speed >= inertia) return s.trim.reference_speed_given ? "trim.reference_speed" : "trim.velocity";
   return mass >= inertia ? "vehicle.mass" : "vehicle.inertia";
 }
 
@@ -969,8 +974,9 @@ void add_overrides(const std::vector<Override>& overrides, std::vector<toml::tab
       continue;
     }
     if (spec->kind == ValueKind::table) {
-      diagnostics.add(at, o.key, "is a table; set one of its keys instead, e.g. --set " + o.key + "." +
-                                     std::string(o.key == "vehicle.inertia" ? "xx" : "KEY") + "=VALUE");
+      diagnostics.add(at, o.key,
+                      "is a table; set one of its keys instead, e.g. --set " + o.key + "." +
+                          std::string(o.key == "vehicle.inertia" ? "xx" : "KEY") + "=VALUE");
       continue;
     }
     const std::string document = "v = " + o.value;
@@ -1068,9 +1074,9 @@ Scenario load_scenario_text(std::string_view text, const std::string& display_pa
       reader.problem("trim.reference_speed", describe(normalization.status));
     } else if (const std::string key = unrepresentable_scale(s, normalization.value); !key.empty()) {
       reader.problem(key, "the scales of Sec. VII.B overflow or underflow double precision (m_s = " +
-                              format_number(s.vehicle.mass) + ", ||I_M|| = " +
-                              format_number(s.vehicle.body.inertia_norm()) + ", U0 = " +
-                              format_number(s.trim.reference_speed) +
+                              format_number(s.vehicle.mass) +
+                              ", ||I_M|| = " + format_number(s.vehicle.body.inertia_norm()) +
+                              ", U0 = " + format_number(s.trim.reference_speed) +
                               "): give the vehicle and trim in units where they are moderate numbers");
     } else {
       s.normalization = normalization.value;

@@ -84,25 +84,25 @@ struct GainUse {
 
 /// [vehicle], physical units of the file.
 struct VehicleSpec {
-  std::string name;                       ///< empty when not given
-  std::string file;                       ///< the vehicle file as opened, empty when inline
-  double mass = 0;                        ///< m_s
+  std::string name;                           ///< empty when not given
+  std::string file;                           ///< the vehicle file as opened, empty when inline
+  double mass = 0;                            ///< m_s
   nlhinf::InertiaComponents<double> inertia;  ///< as printed; I_M = inertia_matrix(inertia)
-  std::optional<double> span;             ///< wing span b (rotor diameter for a helicopter)
-  nlhinf::MassPropertiesd body;           ///< validated m_s, I_M
+  std::optional<double> span;                 ///< wing span b (rotor diameter for a helicopter)
+  nlhinf::MassPropertiesd body;               ///< validated m_s, I_M
 };
 
 /// [trim], physical units.
 struct TrimSpec {
-  nlhinf::Trim<double> trim;              ///< Σ0, Ω0
-  double reference_speed = 0;             ///< U0 of the normalization (> 0)
-  bool reference_speed_given = false;     ///< false: it is velocity[0]
+  nlhinf::Trim<double> trim;           ///< Σ0, Ω0
+  double reference_speed = 0;          ///< U0 of the normalization (> 0)
+  bool reference_speed_given = false;  ///< false: it is velocity[0]
 };
 
 /// [controller].
 struct ControllerSpec {
   Mode mode = Mode::open_loop;
-  nlhinf::DesignWeightsd weights;         ///< γ, ρσ, ρω, ρη, ρu (core defaults where not given)
+  nlhinf::DesignWeightsd weights;  ///< γ, ρσ, ρω, ρη, ρu (core defaults where not given)
   DesignMethod design = DesignMethod::given;
   GainUnits gains = GainUnits::normalized;
   std::optional<double> c_sigma, c_omega, c_omega_eps;  ///< in the units of `gains`
@@ -146,7 +146,7 @@ struct SimulationSpec {
   std::optional<double> max_step, initial_step;  ///< CVODE largest / first step (s)
   std::optional<IntegrationMethod> method;       ///< empty: `run` picks (rk4_hold with a gust, adams without)
   std::optional<std::int64_t> substeps;
-  std::optional<std::int64_t> max_steps;         ///< step budget of the whole run
+  std::optional<std::int64_t> max_steps;  ///< step budget of the whole run
 };
 
 /// One entry of sweep.values: a number, an integer or a string, as the swept key takes.
@@ -162,7 +162,7 @@ struct SweepSpec {
 
 /// A validated scenario.
 struct Scenario {
-  std::string path;                       ///< the scenario file as the user named it
+  std::string path;  ///< the scenario file as the user named it
   int schema = 1;
   Units units = Units::imperial;
   VehicleSpec vehicle;
@@ -172,7 +172,7 @@ struct Scenario {
   GustSpec gust;
   SimulationSpec simulation;
   std::optional<SweepSpec> sweep;
-  nlhinf::Normalizationd normalization;   ///< Sec. VII.B, from the vehicle and trim.reference_speed
+  nlhinf::Normalizationd normalization;  ///< Sec. VII.B, from the vehicle and trim.reference_speed
 
   /// Where each key that was given got its value (file:line:col or --set KEY).
   std::map<std::string, Location, std::less<>> locations;

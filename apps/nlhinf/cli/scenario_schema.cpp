@@ -207,7 +207,7 @@ std::string unknown_key_hint(std::string_view path, bool leaves_only, bool full_
     }
     if (list.empty())
       return !parent.empty() && find_key(parent) == nullptr ? "no table of the scenario has that name"
-                                                           : "this table takes no keys";
+                                                            : "this table takes no keys";
     return parent.empty() ? "valid top-level keys: " + list : "valid keys of [" + std::string(parent) + "]: " + list;
   };
   // The distance is at least the length difference and no key path is longer than kLongestKey, so
@@ -247,8 +247,7 @@ std::string unknown_key_hint(std::string_view path, bool leaves_only, bool full_
       best_distance = dist;
     }
   }
-  if (best != nullptr && best_distance <= tolerance(leaf))
-    return "did you mean '" + std::string(best->path) + "'?";
+  if (best != nullptr && best_distance <= tolerance(leaf)) return "did you mean '" + std::string(best->path) + "'?";
 
   // 3. Nothing close: list what the table takes.
   return table_keys();

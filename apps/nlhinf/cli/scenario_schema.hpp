@@ -35,7 +35,7 @@ enum class Range {
 
 /// One scenario key.
 struct KeySpec {
-  std::string_view path;                  ///< dotted path, e.g. "controller.gamma"
+  std::string_view path;  ///< dotted path, e.g. "controller.gamma"
   ValueKind kind;
   Range range = Range::any;
   std::vector<std::string_view> choices;  ///< allowed strings (string / string_array kinds)

@@ -63,7 +63,8 @@ class HoverAttitudeLoop {
   [[nodiscard]] Scalar lyapunov(const State& x) const noexcept {
     const Vector3<Scalar> e = x.template head<3>(), w = x.template tail<3>();
     const Vector3<Scalar> iw = body_.inertia() * w;
-    return Scalar(0.5) * gains_.c_omega * w.dot(iw) + gains_.c_omega_eps * iw.dot(e) + Scalar(2) * c_eta() * (Scalar(1) - x(3));
+    return Scalar(0.5) * gains_.c_omega * w.dot(iw) + gains_.c_omega_eps * iw.dot(e) +
+           Scalar(2) * c_eta() * (Scalar(1) - x(3));
   }
 
   /// ∂E/∂x = [Cωε I_M ω; −2Cη; Cω I_M ω + Cωε I_M ε].
@@ -251,7 +252,8 @@ class HoverVelocityLoop {
   }
 
   /// Eq. (53): Cσ > sqrt(m_s ρσ ρu² γ² / (2(γ² − ρu²))).
-  [[nodiscard]] static Scalar c_sigma_bound(const MassProperties<Scalar>& body, const DesignWeights<Scalar>& w) noexcept {
+  [[nodiscard]] static Scalar c_sigma_bound(const MassProperties<Scalar>& body,
+                                            const DesignWeights<Scalar>& w) noexcept {
     return VelocityAttitudeMode<Scalar>::c_sigma_bound(body, w);
   }
 
@@ -334,8 +336,8 @@ class HoverMode {
   /// Eq. (35) with Σ0 = 0: dx/dt = f(x) + g1 d + g2 u.
   [[nodiscard]] State dynamics(const State& x, const Control& u, const Disturbance& d) const noexcept {
     State dx;
-    dx.template head<3>() = velocity_.dynamics(x.template head<3>(), x.template tail<3>(), u.template head<3>(),
-                                               d.template head<3>());
+    dx.template head<3>() =
+        velocity_.dynamics(x.template head<3>(), x.template tail<3>(), u.template head<3>(), d.template head<3>());
     dx.template tail<7>() = attitude_.dynamics(x.template tail<7>(), u.template tail<3>(), d.template tail<3>());
     return dx;
   }

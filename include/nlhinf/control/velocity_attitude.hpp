@@ -61,8 +61,7 @@ class VelocityAttitudeMode {
   VelocityAttitudeMode() noexcept = default;
 
   /// Validates the weights, Ω0 = 0 (this mode's premise, Sec. III.B) and Cσ, Cω, Cωε > 0.
-  [[nodiscard]] static Result<VelocityAttitudeMode> create(const MassProperties<Scalar>& body,
-                                                           const Trim<Scalar>& trim,
+  [[nodiscard]] static Result<VelocityAttitudeMode> create(const MassProperties<Scalar>& body, const Trim<Scalar>& trim,
                                                            const DesignWeights<Scalar>& weights,
                                                            const ControlGains<Scalar>& gains) noexcept {
     Result<VelocityAttitudeMode> r;
@@ -113,7 +112,8 @@ class VelocityAttitudeMode {
     const Scalar k = Scalar(1) / (weights_.rho_u * weights_.rho_u);
     Control u;
     u.template head<3>() = -k * gains_.c_sigma * x.template segment<3>(0);
-    u.template tail<3>() = -k * (gains_.c_omega * x.template segment<3>(7) + gains_.c_omega_eps * x.template segment<3>(3));
+    u.template tail<3>() =
+        -k * (gains_.c_omega * x.template segment<3>(7) + gains_.c_omega_eps * x.template segment<3>(3));
     return u;
   }
 
@@ -173,15 +173,16 @@ class VelocityAttitudeMode {
     const Scalar pi = Scalar(3.14159265358979323846);
     const Matrix3<Scalar> id = Matrix3<Scalar>::Identity();
     CertificateMatrix a = CertificateMatrix::Zero();
-    a.template block<3, 3>(0, 0) = (Scalar(0.5) * gains_.c_sigma * gains_.c_sigma * kappa +
-                                    Scalar(0.25) * body_.mass() * weights_.rho_sigma) * id;
+    a.template block<3, 3>(0, 0) =
+        (Scalar(0.5) * gains_.c_sigma * gains_.c_sigma * kappa + Scalar(0.25) * body_.mass() * weights_.rho_sigma) * id;
     a.template block<3, 3>(0, 6) = Scalar(0.5) * gains_.c_sigma * body_.mass() * cross_product_matrix(trim_.velocity);
     a.template block<3, 3>(6, 0) = a.template block<3, 3>(0, 6).transpose();
-    a.template block<3, 3>(3, 3) = (Scalar(0.5) * gains_.c_omega_eps * gains_.c_omega_eps * kappa +
-                                    Scalar(0.5) * weights_.rho_eta * pi * pi) * id;
+    a.template block<3, 3>(3, 3) =
+        (Scalar(0.5) * gains_.c_omega_eps * gains_.c_omega_eps * kappa + Scalar(0.5) * weights_.rho_eta * pi * pi) * id;
     a.template block<3, 3>(6, 6) =
         (Scalar(0.5) * gains_.c_omega * gains_.c_omega * kappa +
-         (Scalar(1.5) * gains_.c_omega_eps + Scalar(0.25) * weights_.rho_omega) * body_.inertia_norm()) * id;
+         (Scalar(1.5) * gains_.c_omega_eps + Scalar(0.25) * weights_.rho_omega) * body_.inertia_norm()) *
+        id;
     return a;
   }
 
@@ -221,7 +222,8 @@ class VelocityAttitudeMode {
   }
 
   /// Eq. (43b) (ERRATA 2: ρ_s is ρu): Cσ > sqrt(m_s ρσ ρu² γ² / (2(γ² − ρu²))). +∞ when γ ≤ ρu.
-  [[nodiscard]] static Scalar c_sigma_bound(const MassProperties<Scalar>& body, const DesignWeights<Scalar>& w) noexcept {
+  [[nodiscard]] static Scalar c_sigma_bound(const MassProperties<Scalar>& body,
+                                            const DesignWeights<Scalar>& w) noexcept {
     using std::sqrt;
     if (!(w.gamma > w.rho_u)) return std::numeric_limits<Scalar>::infinity();
     return sqrt(body.mass() * w.rho_sigma * w.bound_factor() / Scalar(2));
@@ -231,7 +233,8 @@ class VelocityAttitudeMode {
   ///   Cω > sqrt( γ²ρu²/(γ² − ρu²) · [(3Cωε + ρω/2)‖I_M‖ − 2 m_s² Σ0ᵀΣ0 Cσ² / (2(γ⁻² − ρu⁻²)Cσ² + m_s ρσ)] ).
   /// This is exactly the Schur condition of A in Eq. (42); +∞ when Cσ fails Eq. (43b).
   [[nodiscard]] static Scalar c_omega_bound(const MassProperties<Scalar>& body, const Trim<Scalar>& trim,
-                                            const DesignWeights<Scalar>& w, Scalar c_sigma, Scalar c_omega_eps) noexcept {
+                                            const DesignWeights<Scalar>& w, Scalar c_sigma,
+                                            Scalar c_omega_eps) noexcept {
     using std::sqrt;
     const Scalar kappa = w.hjpdi_coefficient();
     const Scalar m = body.mass();

@@ -31,8 +31,7 @@ class VelocityBodyRateMode {
   VelocityBodyRateMode() noexcept = default;
 
   /// Validates the weights (γ > ρu > 0), a finite trim and Cσ, Cω > 0 (E > 0, Eq. 25).
-  [[nodiscard]] static Result<VelocityBodyRateMode> create(const MassProperties<Scalar>& body,
-                                                           const Trim<Scalar>& trim,
+  [[nodiscard]] static Result<VelocityBodyRateMode> create(const MassProperties<Scalar>& body, const Trim<Scalar>& trim,
                                                            const DesignWeights<Scalar>& weights,
                                                            const ControlGains<Scalar>& gains) noexcept {
     Result<VelocityBodyRateMode> r;
@@ -136,9 +135,9 @@ class VelocityBodyRateMode {
         (Scalar(0.5) * kappa * gains_.c_sigma * gains_.c_sigma + Scalar(0.25) * m * weights_.rho_sigma) * id;
     mat.template topRightCorner<3, 3>() = Scalar(0.5) * gains_.c_sigma * m * cross_product_matrix(trim_.velocity);
     mat.template bottomLeftCorner<3, 3>() = mat.template topRightCorner<3, 3>().transpose();
-    mat.template bottomRightCorner<3, 3>() =
-        -Scalar(0.5) * gains_.c_omega * (s_rate * im + im * s_rate.transpose()) +
-        Scalar(0.5) * kappa * gains_.c_omega * gains_.c_omega * id + Scalar(0.25) * weights_.rho_omega * im;
+    mat.template bottomRightCorner<3, 3>() = -Scalar(0.5) * gains_.c_omega * (s_rate * im + im * s_rate.transpose()) +
+                                             Scalar(0.5) * kappa * gains_.c_omega * gains_.c_omega * id +
+                                             Scalar(0.25) * weights_.rho_omega * im;
     return mat;
   }
 
@@ -151,7 +150,8 @@ class VelocityBodyRateMode {
   }
 
   /// Eq. (30a): Cσ > sqrt(m_s ρσ ρu² γ² / (2(γ² − ρu²))). +∞ when γ ≤ ρu.
-  [[nodiscard]] static Scalar c_sigma_bound(const MassProperties<Scalar>& body, const DesignWeights<Scalar>& w) noexcept {
+  [[nodiscard]] static Scalar c_sigma_bound(const MassProperties<Scalar>& body,
+                                            const DesignWeights<Scalar>& w) noexcept {
     using std::sqrt;
     if (!(w.gamma > w.rho_u)) return std::numeric_limits<Scalar>::infinity();
     return sqrt(body.mass() * w.rho_sigma * w.bound_factor() / Scalar(2));
@@ -170,9 +170,9 @@ class VelocityBodyRateMode {
     if (!(w.gamma > w.rho_u) || !(denominator < Scalar(0))) return std::numeric_limits<Scalar>::infinity();
     const Scalar norm_i = body.inertia_norm();
     const Scalar rate = trim.body_rate.norm();
-    const Scalar alpha = Scalar(-0.5) * kappa *
-                         (w.rho_omega * norm_i -
-                          Scalar(4) * c_sigma * c_sigma * m * m * trim.velocity.squaredNorm() / denominator);
+    const Scalar alpha =
+        Scalar(-0.5) * kappa *
+        (w.rho_omega * norm_i - Scalar(4) * c_sigma * c_sigma * m * m * trim.velocity.squaredNorm() / denominator);
     return w.bound_factor() * (rate * norm_i + sqrt(rate * rate * norm_i * norm_i + alpha));
   }
 

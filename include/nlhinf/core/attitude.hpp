@@ -69,7 +69,7 @@ template <class Scalar>
   const Scalar ct = cos(e.pitch), st = sin(e.pitch);
   const Scalar cp = cos(e.yaw), sp = sin(e.yaw);
   Matrix3<Scalar> m;
-  m << ct * cp, ct * sp, -st,                                //
+  m << ct * cp, ct * sp, -st,                                   //
       sf * st * cp - cf * sp, sf * st * sp + cf * cp, sf * ct,  //
       cf * st * cp + sf * sp, cf * st * sp - sf * cp, cf * ct;
   return m;

@@ -16,7 +16,7 @@ namespace detail {
 /// (lower triangle of A read). Small fixed sizes; no pivoting needed for A ≻ 0.
 template <class Scalar, int K, int R>
 [[nodiscard]] Matrix<Scalar, K, R> cholesky_left_solve(const Matrix<Scalar, K, K>& a,
-                                                      const Matrix<Scalar, K, R>& b) noexcept {
+                                                       const Matrix<Scalar, K, R>& b) noexcept {
   using std::sqrt;
   Matrix<Scalar, K, K> l = Matrix<Scalar, K, K>::Zero();
   for (int j = 0; j < K; ++j) {

@@ -10,8 +10,7 @@ namespace nlhinf {
 ///   S(K) = [[0, -k3, k2], [k3, 0, -k1], [-k2, k1, 0]]
 /// Properties (8a)-(8f) hold; ‖S(K)‖₂ = ‖K‖ (8f) uses the spectral norm.
 template <class Derived>
-[[nodiscard]] Matrix3<typename Derived::Scalar> cross_product_matrix(
-    const Eigen::MatrixBase<Derived>& k) noexcept {
+[[nodiscard]] Matrix3<typename Derived::Scalar> cross_product_matrix(const Eigen::MatrixBase<Derived>& k) noexcept {
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 3)
   using Scalar = typename Derived::Scalar;
   Matrix3<Scalar> s;
@@ -24,8 +23,8 @@ template <class Derived>
 /// K × J = S(K) J (Eq. 7), written out so the core needs only <Eigen/Core>.
 /// Forced inline: gcc otherwise keeps it out of line, which doubled the closed-loop RHS cost.
 template <class DerivedK, class DerivedJ>
-[[nodiscard]] EIGEN_STRONG_INLINE Vector3<typename DerivedK::Scalar> cross(const Eigen::MatrixBase<DerivedK>& k_in,
-                                                       const Eigen::MatrixBase<DerivedJ>& j_in) noexcept {
+[[nodiscard]] EIGEN_STRONG_INLINE Vector3<typename DerivedK::Scalar> cross(
+    const Eigen::MatrixBase<DerivedK>& k_in, const Eigen::MatrixBase<DerivedJ>& j_in) noexcept {
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(DerivedK, 3)
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(DerivedJ, 3)
   using Scalar = typename DerivedK::Scalar;

@@ -15,9 +15,7 @@ struct Trim {
   Vector3<Scalar> velocity = Vector3<Scalar>::Zero();   ///< Σ0
   Vector3<Scalar> body_rate = Vector3<Scalar>::Zero();  ///< Ω0
 
-  [[nodiscard]] bool finite() const noexcept {
-    return detail::all_finite(velocity) && detail::all_finite(body_rate);
-  }
+  [[nodiscard]] bool finite() const noexcept { return detail::all_finite(velocity) && detail::all_finite(body_rate); }
 };
 
 /// Time derivative of the translational and rotational velocities.
@@ -30,13 +28,11 @@ struct RigidBodyRates {
 /// Eq. (12): m_s dΣ/dt = −m_s S(Ω) Σ + u_Σ + d_σ,  I_M dΩ/dt = −S(Ω) I_M Ω + u_Ω + d_ω,
 /// in total variables Σ, Ω with total force u_Σ and moment u_Ω (disturbance included by the caller).
 template <class Scalar>
-[[nodiscard]] RigidBodyRates<Scalar> total_dynamics(const MassProperties<Scalar>& body,
-                                                    const Vector3<Scalar>& velocity,
-                                                    const Vector3<Scalar>& body_rate,
-                                                    const Vector3<Scalar>& force,
+[[nodiscard]] RigidBodyRates<Scalar> total_dynamics(const MassProperties<Scalar>& body, const Vector3<Scalar>& velocity,
+                                                    const Vector3<Scalar>& body_rate, const Vector3<Scalar>& force,
                                                     const Vector3<Scalar>& moment) noexcept {
   RigidBodyRates<Scalar> d;
-  d.velocity = -cross(body_rate, velocity) + force / body.mass();                          // Eq. (12a)
+  d.velocity = -cross(body_rate, velocity) + force / body.mass();                                  // Eq. (12a)
   d.body_rate = body.inertia_inverse() * (moment - cross(body_rate, body.inertia() * body_rate));  // Eq. (12b)
   return d;
 }
@@ -58,10 +54,8 @@ template <class Scalar>
 ///   dσ/dt = −S(ω)σ − S(Ω0)σ − S(ω)Σ0 + (u_σ + d_σ)/m_s                               (14a)
 ///   dω/dt = −I_M⁻¹[S(ω)I_M ω + S(ω)I_M Ω0 + S(Ω0)I_M ω] + I_M⁻¹(u_ω + d_ω)            (14b)
 template <class Scalar>
-[[nodiscard]] RigidBodyRates<Scalar> perturbation_dynamics(const MassProperties<Scalar>& body,
-                                                           const Trim<Scalar>& trim,
-                                                           const Vector3<Scalar>& sigma,
-                                                           const Vector3<Scalar>& omega,
+[[nodiscard]] RigidBodyRates<Scalar> perturbation_dynamics(const MassProperties<Scalar>& body, const Trim<Scalar>& trim,
+                                                           const Vector3<Scalar>& sigma, const Vector3<Scalar>& omega,
                                                            const Vector3<Scalar>& force,
                                                            const Vector3<Scalar>& moment) noexcept {
   const Matrix3<Scalar>& im = body.inertia();

@@ -33,8 +33,8 @@ template <class Scalar>
   if (!detail::is_finite(w.gamma) || !detail::is_finite(w.rho_sigma) || !detail::is_finite(w.rho_omega) ||
       !detail::is_finite(w.rho_eta) || !detail::is_finite(w.rho_u))
     return Status::non_finite_input;
-  if (!(w.gamma > Scalar(0)) || !(w.rho_sigma > Scalar(0)) || !(w.rho_omega > Scalar(0)) ||
-      !(w.rho_eta > Scalar(0)) || !(w.rho_u > Scalar(0)))
+  if (!(w.gamma > Scalar(0)) || !(w.rho_sigma > Scalar(0)) || !(w.rho_omega > Scalar(0)) || !(w.rho_eta > Scalar(0)) ||
+      !(w.rho_u > Scalar(0)))
     return Status::non_positive_weight;
   if (!(w.gamma > w.rho_u)) return Status::gamma_not_above_rho_u;
   return Status::ok;

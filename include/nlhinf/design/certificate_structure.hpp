@@ -41,9 +41,9 @@ namespace nlhinf {
 /// The smooth pieces of λmax(certificate) at one decision vector, and their gradients.
 struct CertificateGroups {
   static constexpr int capacity = 3;
-  int count = 0;                        ///< number of groups (1 to 3)
-  double value[capacity] = {};          ///< each group's eigenvalue
-  double gradient[capacity][3] = {};    ///< ∂value[i]/∂p[j], p = (Cσ, Cω, Cωε) truncated
+  int count = 0;                               ///< number of groups (1 to 3)
+  double value[capacity] = {};                 ///< each group's eigenvalue
+  double gradient[capacity][3] = {};           ///< ∂value[i]/∂p[j], p = (Cσ, Cω, Cωε) truncated
   bool simple[capacity] = {true, true, true};  ///< false: numerically multiple top eigenvalue (cluster-mean gradient)
 
   /// λmax of the certificate = the largest group (NaN if any group is NaN).
@@ -61,11 +61,11 @@ namespace detail {
 
 /// The constants of the closed-form groups (file comment).
 struct GroupConstants {
-  double k;  ///< ½(ρu⁻² − γ⁻²) = −½ × hjpdi_coefficient()
-  double a0; ///< ¼ m_s ρσ
-  double e0; ///< ½ ρη π²
-  double n;  ///< ‖I_M‖
-  double s;  ///< ‖Σ0‖
+  double k;   ///< ½(ρu⁻² − γ⁻²) = −½ × hjpdi_coefficient()
+  double a0;  ///< ¼ m_s ρσ
+  double e0;  ///< ½ ρη π²
+  double n;   ///< ‖I_M‖
+  double s;   ///< ‖Σ0‖
 };
 
 inline GroupConstants group_constants(const DesignProblem& pr) noexcept {
@@ -74,7 +74,8 @@ inline GroupConstants group_constants(const DesignProblem& pr) noexcept {
                         0.5 * pr.weights.rho_eta * pi * pi, pr.body.inertia_norm(), pr.trim.velocity.norm()};
 }
 
-inline void add_group(CertificateGroups& g, double value, double d0, double d1, double d2, bool simple = true) noexcept {
+inline void add_group(CertificateGroups& g, double value, double d0, double d1, double d2,
+                      bool simple = true) noexcept {
   const int i = g.count++;
   g.value[i] = value;
   g.gradient[i][0] = d0;
@@ -121,7 +122,7 @@ inline CertificateGroups velocity_body_rate_groups(const DesignProblem& pr, cons
     add_group(g, nan, nan, nan, nan);
     return g;
   }
-  const Matrix6<double> m = mode.value.certificate_matrix();  // M of Eq. (28)
+  const Matrix6<double> m = mode.value.certificate_matrix();            // M of Eq. (28)
   add_group(g, c.a0 - c.k * p[0] * p[0], -2.0 * c.k * p[0], 0.0, 0.0);  // the eigenvalue a along [Σ̂0; 0]
   if (c.s > 0) {
     // Householder reflector H (symmetric, orthogonal) with H Σ̂0 = ∓e1; T = diag(H, I3). The
@@ -158,9 +159,9 @@ inline CertificateGroups velocity_attitude_groups(const DesignProblem& pr, const
     const double r = std::hypot(half, b);
     const double da = -2.0 * c.k * cs, db = 0.5 * pr.body.mass() * c.s;  // ∂a/∂Cσ, ∂b/∂Cσ
     const double dc_w = -2.0 * c.k * cw, dc_e = 1.5 * c.n;               // ∂c/∂Cω, ∂c/∂Cωε
-    add_group(g, 0.5 * (a + cc) + r,  //
-              0.5 * da + (half * 0.5 * da + b * db) / r,  //
-              0.5 * dc_w - half * 0.5 * dc_w / r,  //
+    add_group(g, 0.5 * (a + cc) + r,                                     //
+              0.5 * da + (half * 0.5 * da + b * db) / r,                 //
+              0.5 * dc_w - half * 0.5 * dc_w / r,                        //
               0.5 * dc_e - half * 0.5 * dc_e / r);
   } else {
     add_group(g, a, -2.0 * c.k * cs, 0.0, 0.0);

@@ -59,7 +59,8 @@ inline Quaternion<double> sample_quaternion(SplitMix64& rng) noexcept {
 /// λmax of the mode's certificate at the given gains, from the mode class (M of Eq. 28, A of
 /// Eq. 42, Eq. 42 with Σ0 = 0, or A11 for the hover velocity loop). NaN when the mode class
 /// refuses the problem or the gains (e.g. a gain ≤ 0).
-[[nodiscard]] inline double certificate_lambda_max(const DesignProblem& problem, const ControlGains<double>& g) noexcept {
+[[nodiscard]] inline double certificate_lambda_max(const DesignProblem& problem,
+                                                   const ControlGains<double>& g) noexcept {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   switch (problem.mode) {
     case DesignMode::velocity_body_rate: {

@@ -181,8 +181,7 @@ inline void max_convergence_local(GroupEvaluator& ev, MaxConvergenceData& data, 
     return r;
   }
   r.solver = solver;
-  for (int i = 0; i < n; ++i)
-    r.at_floor[i] = best[i] <= data.box.lower[i] * (1 + 1e-6);
+  for (int i = 0; i < n; ++i) r.at_floor[i] = best[i] <= data.box.lower[i] * (1 + 1e-6);
   detail::finish_result(r, problem, gains_of(problem.mode, best), o, detail::DesignTarget::energy_equal);
   return r;
 }

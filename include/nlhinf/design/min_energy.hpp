@@ -202,7 +202,8 @@ inline double velocity_loop_min_energy_gain(const DesignProblem& pr, double beta
 
   double best[3];
   for (int i = 0; i < n; ++i) best[i] = first[i];
-  double best_norm2 = ev.lambda_max(first) <= beta ? detail::squared_norm(first, n) : std::numeric_limits<double>::infinity();
+  double best_norm2 =
+      ev.lambda_max(first) <= beta ? detail::squared_norm(first, n) : std::numeric_limits<double>::infinity();
   DesignSolver solver = DesignSolver::analytic_bounds;
   nlopt_result last = NLOPT_SUCCESS;
   bool could_not_run = false;
@@ -219,8 +220,7 @@ inline double velocity_loop_min_energy_gain(const DesignProblem& pr, double beta
     for (int i = 0; i < n; ++i) best[i] = start[i];
   }
   r.solver = solver;
-  for (int i = 0; i < n; ++i)
-    r.at_floor[i] = best[i] <= data.box.lower[i] * (1 + 1e-6);
+  for (int i = 0; i < n; ++i) r.at_floor[i] = best[i] <= data.box.lower[i] * (1 + 1e-6);
   detail::finish_result(r, problem, gains_of(problem.mode, best), o, detail::DesignTarget::lambda_at_most);
   return r;
 }

@@ -85,8 +85,8 @@ struct DecisionVector {
 /// the file comment) and the weights γ, ρσ, ρω, ρη, ρu.
 struct DesignProblem {
   DesignMode mode = DesignMode::velocity_body_rate;
-  MassPropertiesd body;   ///< m̄ = 1, Ī_M for the paper's units
-  Trim<double> trim;      ///< Σ̄0, Ω̄0
+  MassPropertiesd body;  ///< m̄ = 1, Ī_M for the paper's units
+  Trim<double> trim;     ///< Σ̄0, Ω̄0
   DesignWeightsd weights;
 };
 

@@ -76,18 +76,18 @@ struct DesignResult {
   DesignStatus status = DesignStatus::invalid_problem;
   Status problem_status = Status::ok;  ///< the core's reason when status = invalid_problem because of it
   DesignSolver solver = DesignSolver::none;
-  ControlGains<double> gains_bar;      ///< normalized gains; those the mode does not use are 0
-  double lambda_max_bar = 0;           ///< certified λmax (the mode class's certificate())
-  double J = 0;                        ///< ‖gains the mode uses‖ (normalized, the paper's J)
-  double target = 0;                   ///< β (min_energy), the energy E (max_convergence) or the margin (bounds)
-  bool target_met = false;             ///< λmax ≤ β, or J = E, within target_tolerance
-  bool feasible = false;               ///< λmax < 0 and target_met (CONTRACT.md's `feasible`)
+  ControlGains<double> gains_bar;  ///< normalized gains; those the mode does not use are 0
+  double lambda_max_bar = 0;       ///< certified λmax (the mode class's certificate())
+  double J = 0;                    ///< ‖gains the mode uses‖ (normalized, the paper's J)
+  double target = 0;               ///< β (min_energy), the energy E (max_convergence) or the margin (bounds)
+  bool target_met = false;         ///< λmax ≤ β, or J = E, within target_tolerance
+  bool feasible = false;           ///< λmax < 0 and target_met (CONTRACT.md's `feasible`)
   /// at_floor[i] (0 = Cσ, 1 = Cω, 2 = Cωε): that gain ended on its floor (gain_floor × the J scale),
   /// so the optimum is an infimum approached as it → 0 (e.g. max_convergence at a small J).
   bool at_floor[3] = {false, false, false};
-  Certification certification;         ///< λmax recomputed and the sampled HJPDI
-  int lambda_evaluations = 0;          ///< evaluations of the certificate's eigenvalues, all phases
-  int nlopt_result = 0;                ///< the last local solve's nlopt_result (0 when none ran)
+  Certification certification;  ///< λmax recomputed and the sampled HJPDI
+  int lambda_evaluations = 0;   ///< evaluations of the certificate's eigenvalues, all phases
+  int nlopt_result = 0;         ///< the last local solve's nlopt_result (0 when none ran)
 };
 
 }  // namespace nlhinf

@@ -55,9 +55,9 @@ template <class Derived>
         }
         rotated = true;
         const Scalar theta = (a(q, q) - a(p, p)) / (Scalar(2) * apq);
-        const Scalar t = abs(theta) > Scalar(1) / eps
-                             ? Scalar(1) / (Scalar(2) * theta)
-                             : (theta >= Scalar(0) ? Scalar(1) : Scalar(-1)) / (abs(theta) + sqrt(theta * theta + Scalar(1)));
+        const Scalar t = abs(theta) > Scalar(1) / eps ? Scalar(1) / (Scalar(2) * theta)
+                                                      : (theta >= Scalar(0) ? Scalar(1) : Scalar(-1)) /
+                                                            (abs(theta) + sqrt(theta * theta + Scalar(1)));
         const Scalar c = Scalar(1) / sqrt(t * t + Scalar(1));
         const Scalar s = t * c;
         const Scalar tau = s / (Scalar(1) + c);

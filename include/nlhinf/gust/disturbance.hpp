@@ -29,7 +29,7 @@ template <class Scalar>
   const Vector3<Scalar> d_omega = gust.template tail<3>();  // Δω
   const Vector3<Scalar> rate = body_rate + d_omega;         // Ω + Δω
   Vector6<Scalar> d;
-  d.template head<3>() = -m * cross(rate, d_sigma) + m * cross(velocity, d_omega);          // Eq. (56), row 1
+  d.template head<3>() = -m * cross(rate, d_sigma) + m * cross(velocity, d_omega);         // Eq. (56), row 1
   d.template tail<3>() = cross(im * trim.body_rate, d_omega) - cross(rate, im * d_omega);  // Eq. (56), row 2
   return d;
 }

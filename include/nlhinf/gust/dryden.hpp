@@ -116,10 +116,10 @@ class DrydenFilter {
     const Scalar pi = Scalar(3.14159265358979323846);
     const Scalar sqrt3 = Scalar(1.73205080756887729353);
     const Scalar v = p.speed, l = p.scale_length, sigma = p.intensity, b = p.span;
-    const Scalar a = v / l;                        // u, v, w pole V/L_w (Eq. 54)
-    const Scalar c_p = pi * v / (Scalar(4) * b);   // p pole: 1 + 4bs/(πV)
-    const Scalar c_q = pi * v / (Scalar(4) * b);   // q lag:  1 + 4bs/(πV)
-    const Scalar c_r = pi * v / (Scalar(3) * b);   // r lag:  1 + 3bs/(πV)
+    const Scalar a = v / l;                               // u, v, w pole V/L_w (Eq. 54)
+    const Scalar c_p = pi * v / (Scalar(4) * b);          // p pole: 1 + 4bs/(πV)
+    const Scalar c_q = pi * v / (Scalar(4) * b);          // q lag:  1 + 4bs/(πV)
+    const Scalar c_r = pi * v / (Scalar(3) * b);          // r lag:  1 + 3bs/(πV)
     const Scalar k_u = sigma * sqrt(Scalar(2) * a / pi);  // Eq. (54): σ_w sqrt(2V/(πL_w))
     const Scalar k_v = sigma * sqrt(a / pi);              // σ_w sqrt(L_w/(πV))·(V/L_w)
     const Scalar k_p =                                    // σ_w sqrt(0.8/V)(π/(4b))^{1/6}/L_w^{1/3}
@@ -132,18 +132,18 @@ class DrydenFilter {
 
     StateMatrix& am = f.a_;
     am.setZero();
-    am(0, 0) = -a;                                        // u
-    am(1, 1) = -a;                                        // v: first lag
-    am(2, 1) = a;                                         //    second lag
+    am(0, 0) = -a;  // u
+    am(1, 1) = -a;  // v: first lag
+    am(2, 1) = a;   //    second lag
     am(2, 2) = -a;
-    am(3, 3) = -a;                                        // w: first lag
-    am(4, 3) = a;                                         //    second lag
+    am(3, 3) = -a;  // w: first lag
+    am(4, 3) = a;   //    second lag
     am(4, 4) = -a;
-    am(5, 5) = -c_p;                                      // p
-    am(6, 3) = c_q * sqrt3;                               // q lag of Δw = √3 x3 + (1 − √3) x4
+    am(5, 5) = -c_p;         // p
+    am(6, 3) = c_q * sqrt3;  // q lag of Δw = √3 x3 + (1 − √3) x4
     am(6, 4) = c_q * (Scalar(1) - sqrt3);
     am(6, 6) = -c_q;
-    am(7, 1) = c_r * sqrt3;                               // r lag of Δv = √3 x1 + (1 − √3) x2
+    am(7, 1) = c_r * sqrt3;  // r lag of Δv = √3 x1 + (1 − √3) x2
     am(7, 2) = c_r * (Scalar(1) - sqrt3);
     am(7, 7) = -c_r;
 
@@ -156,17 +156,17 @@ class DrydenFilter {
 
     OutputMatrix& cm = f.c_;
     cm.setZero();
-    cm(0, 0) = Scalar(1);                                 // Δu
-    cm(1, 1) = sqrt3;                                     // Δv: (√3 s + a)/(s + a)² numerator
+    cm(0, 0) = Scalar(1);  // Δu
+    cm(1, 1) = sqrt3;      // Δv: (√3 s + a)/(s + a)² numerator
     cm(1, 2) = Scalar(1) - sqrt3;
-    cm(2, 3) = sqrt3;                                     // Δw
+    cm(2, 3) = sqrt3;  // Δw
     cm(2, 4) = Scalar(1) - sqrt3;
-    cm(3, 5) = Scalar(1);                                 // Δp
-    const Scalar gq = -c_q / v;                           // Δq = −(c_q/V)(Δw − x6)  (upper sign)
+    cm(3, 5) = Scalar(1);        // Δp
+    const Scalar gq = -c_q / v;  // Δq = −(c_q/V)(Δw − x6)  (upper sign)
     cm(4, 3) = gq * sqrt3;
     cm(4, 4) = gq * (Scalar(1) - sqrt3);
     cm(4, 6) = -gq;
-    const Scalar gr = c_r / v;                            // Δr = +(c_r/V)(Δv − x7)  (upper sign)
+    const Scalar gr = c_r / v;  // Δr = +(c_r/V)(Δv − x7)  (upper sign)
     cm(5, 1) = gr * sqrt3;
     cm(5, 2) = gr * (Scalar(1) - sqrt3);
     cm(5, 7) = -gr;
@@ -193,11 +193,11 @@ class DrydenFilter {
   /// The parameters the filter was built from.
   [[nodiscard]] const DrydenParameters<Scalar>& parameters() const noexcept { return parameters_; }
 
-  [[nodiscard]] const StateMatrix& a() const noexcept { return a_; }        ///< A
-  [[nodiscard]] const InputMatrix& b() const noexcept { return b_; }        ///< B
-  [[nodiscard]] const OutputMatrix& c() const noexcept { return c_; }       ///< C
-  [[nodiscard]] const StateMatrix& phi() const noexcept { return phi_; }    ///< Φ = e^{AΔt}
-  [[nodiscard]] const InputMatrix& gamma() const noexcept { return gamma_; } ///< Γ = ∫₀^Δt e^{Aτ}dτ B
+  [[nodiscard]] const StateMatrix& a() const noexcept { return a_; }          ///< A
+  [[nodiscard]] const InputMatrix& b() const noexcept { return b_; }          ///< B
+  [[nodiscard]] const OutputMatrix& c() const noexcept { return c_; }         ///< C
+  [[nodiscard]] const StateMatrix& phi() const noexcept { return phi_; }      ///< Φ = e^{AΔt}
+  [[nodiscard]] const InputMatrix& gamma() const noexcept { return gamma_; }  ///< Γ = ∫₀^Δt e^{Aτ}dτ B
 
  private:
   DrydenParameters<Scalar> parameters_{};

@@ -17,7 +17,7 @@ namespace nlhinf {
 /// Per-channel intensity and correlation time, in the order [Δu, Δv, Δw, Δp, Δq, Δr].
 template <class Scalar>
 struct GaussMarkovParameters {
-  Vector6<Scalar> intensity = Vector6<Scalar>::Zero();        ///< σ_i ≥ 0 (ft/s or m/s; rad/s for p, q, r)
+  Vector6<Scalar> intensity = Vector6<Scalar>::Zero();         ///< σ_i ≥ 0 (ft/s or m/s; rad/s for p, q, r)
   Vector6<Scalar> correlation_time = Vector6<Scalar>::Ones();  ///< τ_i > 0 (s)
 };
 
@@ -70,8 +70,8 @@ class GaussMarkovFilter {
     f.noise_variance_ = pi / sample_time;
     for (int i = 0; i < 6; ++i) {
       const Scalar tau = p.correlation_time(i);
-      const Scalar a = Scalar(-1) / tau;                                  // pole −1/τ
-      const Scalar k = p.intensity(i) * sqrt(Scalar(2) / (pi * tau));     // σ sqrt(2/(πτ))
+      const Scalar a = Scalar(-1) / tau;                               // pole −1/τ
+      const Scalar k = p.intensity(i) * sqrt(Scalar(2) / (pi * tau));  // σ sqrt(2/(πτ))
       const Matrix<Scalar, 1, 1> a1 = Matrix<Scalar, 1, 1>::Constant(a), k1 = Matrix<Scalar, 1, 1>::Constant(k);
       const HeldInputDiscretization<Scalar, 1, 1> d = discretize_held_input(a1, k1, sample_time);
       f.a_(i, i) = a;
@@ -99,11 +99,11 @@ class GaussMarkovFilter {
   /// The parameters the filter was built from.
   [[nodiscard]] const GaussMarkovParameters<Scalar>& parameters() const noexcept { return parameters_; }
 
-  [[nodiscard]] const StateMatrix& a() const noexcept { return a_; }         ///< A = diag(−1/τ_i)
-  [[nodiscard]] const InputMatrix& b() const noexcept { return b_; }         ///< B = diag(σ_i sqrt(2/(πτ_i)))
+  [[nodiscard]] const StateMatrix& a() const noexcept { return a_; }  ///< A = diag(−1/τ_i)
+  [[nodiscard]] const InputMatrix& b() const noexcept { return b_; }  ///< B = diag(σ_i sqrt(2/(πτ_i)))
   [[nodiscard]] OutputMatrix c() const noexcept { return OutputMatrix::Identity(); }  ///< C = I
-  [[nodiscard]] const StateMatrix& phi() const noexcept { return phi_; }     ///< Φ = e^{AΔt}
-  [[nodiscard]] const InputMatrix& gamma() const noexcept { return gamma_; } ///< Γ = ∫₀^Δt e^{Aτ}dτ B
+  [[nodiscard]] const StateMatrix& phi() const noexcept { return phi_; }              ///< Φ = e^{AΔt}
+  [[nodiscard]] const InputMatrix& gamma() const noexcept { return gamma_; }          ///< Γ = ∫₀^Δt e^{Aτ}dτ B
 
  private:
   GaussMarkovParameters<Scalar> parameters_{};

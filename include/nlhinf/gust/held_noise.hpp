@@ -26,8 +26,7 @@ class HeldNoiseSource {
   static constexpr int noise_size = Filter::noise_size;
 
   /// The source of `run` under `seed` for `filter`'s channels (first_channel, first_channel + 1, …).
-  HeldNoiseSource(std::uint64_t seed, std::uint32_t run, const Filter& filter,
-                  std::uint32_t first_channel = 0) noexcept
+  HeldNoiseSource(std::uint64_t seed, std::uint32_t run, const Filter& filter, std::uint32_t first_channel = 0) noexcept
       : streams_(make_streams(seed, run, first_channel, std::make_index_sequence<std::size_t(noise_size)>{})),
         scale_(std::sqrt(double(filter.noise_variance()))) {}
 
@@ -46,8 +45,7 @@ class HeldNoiseSource {
 
  private:
   template <std::size_t... k>
-  static std::array<NormalStream, sizeof...(k)> make_streams(std::uint64_t seed, std::uint32_t run,
-                                                             std::uint32_t first,
+  static std::array<NormalStream, sizeof...(k)> make_streams(std::uint64_t seed, std::uint32_t run, std::uint32_t first,
                                                              std::index_sequence<k...>) noexcept {
     return {NormalStream(seed, run, first + std::uint32_t(k))...};
   }

@@ -109,9 +109,18 @@ class NormalStream {
     detail::portable_sin_cos_quarter(1.57079632679489661923 * g, s, c);
     double cos_theta = c, sin_theta = s;
     switch (quadrant) {  // rotate by k quarter turns: exact
-      case 1: cos_theta = -s; sin_theta = c; break;
-      case 2: cos_theta = -c; sin_theta = -s; break;
-      case 3: cos_theta = s; sin_theta = -c; break;
+      case 1:
+        cos_theta = -s;
+        sin_theta = c;
+        break;
+      case 2:
+        cos_theta = -c;
+        sin_theta = -s;
+        break;
+      case 3:
+        cos_theta = s;
+        sin_theta = -c;
+        break;
       default: break;
     }
     first = radius * cos_theta;

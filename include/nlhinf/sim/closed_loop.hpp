@@ -239,7 +239,8 @@ class OpenLoopLaw {
     return Vector6<Scalar>::Zero();
   }
   /// Not applicable: NaN.
-  [[nodiscard]] Scalar lyapunov(const Vector3<Scalar>&, const Vector3<Scalar>&, const Quaternion<Scalar>&) const noexcept {
+  [[nodiscard]] Scalar lyapunov(const Vector3<Scalar>&, const Vector3<Scalar>&,
+                                const Quaternion<Scalar>&) const noexcept {
     return std::numeric_limits<Scalar>::quiet_NaN();
   }
   [[nodiscard]] PerformanceParts<Scalar> performance(const Vector3<Scalar>& sigma, const Vector3<Scalar>& omega,
@@ -292,16 +293,16 @@ struct PerformanceSample {
 /// values the metrics and the dissipation inequality need.
 template <class Scalar>
 struct LoopSample {
-  Vector3<Scalar> sigma, omega;    ///< σ, ω (physical)
-  Quaternion<Scalar> attitude;     ///< q as integrated (identity when the law has no attitude)
-  Vector6<Scalar> control;         ///< u = [u_σ; u_ω] (physical)
-  Vector6<Scalar> disturbance;     ///< d = [d_σ; d_ω] (physical)
-  Vector6<Scalar> gust;            ///< [Δσ; Δω] (NaN when the gust model has no gust velocities)
-  Scalar h1{};                     ///< h1 (physical)
-  Scalar h1_bar{};                 ///< h̄1 (normalized)
-  Scalar lyapunov{};               ///< E (physical gains and state; NaN without a Lyapunov function)
-  Scalar lyapunov_bar{};           ///< Ē: E of the normalized problem at the normalized state
-  Vector<Scalar, 4> integrals;     ///< [∫h1² dt, ∫h̄1² dt̄, ∫z̄ᵀz̄ dt̄, ∫d̄ᵀd̄ dt̄] from t = 0
+  Vector3<Scalar> sigma, omega;  ///< σ, ω (physical)
+  Quaternion<Scalar> attitude;   ///< q as integrated (identity when the law has no attitude)
+  Vector6<Scalar> control;       ///< u = [u_σ; u_ω] (physical)
+  Vector6<Scalar> disturbance;   ///< d = [d_σ; d_ω] (physical)
+  Vector6<Scalar> gust;          ///< [Δσ; Δω] (NaN when the gust model has no gust velocities)
+  Scalar h1{};                   ///< h1 (physical)
+  Scalar h1_bar{};               ///< h̄1 (normalized)
+  Scalar lyapunov{};             ///< E (physical gains and state; NaN without a Lyapunov function)
+  Scalar lyapunov_bar{};         ///< Ē: E of the normalized problem at the normalized state
+  Vector<Scalar, 4> integrals;   ///< [∫h1² dt, ∫h̄1² dt̄, ∫z̄ᵀz̄ dt̄, ∫d̄ᵀd̄ dt̄] from t = 0
 };
 
 /// The closed loop ẋ = f(x, n) for the held gust noise n (see the file comment for x).
@@ -440,7 +441,8 @@ class ClosedLoop {
     const Vector3<Scalar> moment =
         Vector3<Scalar>(ud.template tail<3>()) - detail::cross3(total_rate, angular_momentum) + trim_moment_;
     dx.template segment<3>(omega_index) = body_.inertia_inverse().lazyProduct(moment);
-    if constexpr (Law::has_attitude) dx.template segment<4>(attitude_index) = quaternion_rate(q, total_rate);  // Eq. (34)
+    if constexpr (Law::has_attitude)
+      dx.template segment<4>(attitude_index) = quaternion_rate(q, total_rate);  // Eq. (34)
     if constexpr (gust_size > 0) {
       if constexpr (with_gust_rows) {
         dx.template segment<gust_size>(gust_index) = gust_.derivative(xg, n);
@@ -451,14 +453,14 @@ class ClosedLoop {
     }
     const PerformanceParts<Scalar> h = law_.performance(sigma, omega, q);
     const Scalar h1_bar_squared = h.kinetic * inverse_energy_ + h.attitude;
-    const Scalar u_bar_squared = (u.template head<3>() * inverse_force_).squaredNorm() +
-                                 (u.template tail<3>() * inverse_moment_).squaredNorm();
-    const Scalar d_bar_squared = (d.template head<3>() * inverse_force_).squaredNorm() +
-                                 (d.template tail<3>() * inverse_moment_).squaredNorm();
-    dx(quadrature_index + 0) = h.kinetic + h.attitude;                                          // h1²
-    dx(quadrature_index + 1) = h1_bar_squared * inverse_time_;                                  // dt̄ = dt U0/r_g
+    const Scalar u_bar_squared =
+        (u.template head<3>() * inverse_force_).squaredNorm() + (u.template tail<3>() * inverse_moment_).squaredNorm();
+    const Scalar d_bar_squared =
+        (d.template head<3>() * inverse_force_).squaredNorm() + (d.template tail<3>() * inverse_moment_).squaredNorm();
+    dx(quadrature_index + 0) = h.kinetic + h.attitude;                                             // h1²
+    dx(quadrature_index + 1) = h1_bar_squared * inverse_time_;                                     // dt̄ = dt U0/r_g
     dx(quadrature_index + 2) = (h1_bar_squared + rho_u_squared_ * u_bar_squared) * inverse_time_;  // z̄ᵀz̄
-    dx(quadrature_index + 3) = d_bar_squared * inverse_time_;                                   // d̄ᵀd̄
+    dx(quadrature_index + 3) = d_bar_squared * inverse_time_;                                      // d̄ᵀd̄
     return dx;
   }
 

@@ -48,21 +48,21 @@ enum class CvodeMethod {
 /// CVODE settings (scenario keys simulation.rtol, atol, max_step, initial_step, max_steps).
 struct CvodeOptions {
   CvodeMethod method = CvodeMethod::adams;
-  double rtol = 1e-8;           ///< relative tolerance
-  double atol = 1e-10;          ///< absolute tolerance (every component, in its physical unit)
-  double max_step = 0;          ///< largest step (s); 0 = no limit
-  double initial_step = 0;      ///< first step (s); 0 = CVODE's estimate. Later holds reuse CVODE's step.
-  long max_steps = 10000000;    ///< step budget for the whole integration (all holds together)
+  double rtol = 1e-8;         ///< relative tolerance
+  double atol = 1e-10;        ///< absolute tolerance (every component, in its physical unit)
+  double max_step = 0;        ///< largest step (s); 0 = no limit
+  double initial_step = 0;    ///< first step (s); 0 = CVODE's estimate. Later holds reuse CVODE's step.
+  long max_steps = 10000000;  ///< step budget for the whole integration (all holds together)
 };
 
 /// Counters over the whole integration (CVODE's own are reset by every CVodeReInit).
 struct CvodeStatistics {
-  long steps = 0;                          ///< internal steps
-  long rhs_evaluations = 0;                ///< f evaluations by the stepper
-  long jacobian_rhs_evaluations = 0;       ///< f evaluations for difference-quotient Jacobians (BDF)
+  long steps = 0;                     ///< internal steps
+  long rhs_evaluations = 0;           ///< f evaluations by the stepper
+  long jacobian_rhs_evaluations = 0;  ///< f evaluations for difference-quotient Jacobians (BDF)
   long error_test_failures = 0;
   long nonlinear_convergence_failures = 0;
-  long restarts = 0;                       ///< CVodeReInit calls (hold boundaries)
+  long restarts = 0;  ///< CVodeReInit calls (hold boundaries)
 };
 
 /// How a restart() or advance() went.
@@ -111,7 +111,8 @@ class CvodeIntegrator {
     if (!initialized_) {
       flag = CVodeInit(memory(), &CvodeIntegrator::rhs, t0, y_.get());
       if (flag == CV_SUCCESS) flag = CVodeSStolerances(memory(), options_.rtol, options_.atol);
-      if (flag == CV_SUCCESS && linear_solver_) flag = CVodeSetLinearSolver(memory(), linear_solver_.get(), matrix_.get());
+      if (flag == CV_SUCCESS && linear_solver_)
+        flag = CVodeSetLinearSolver(memory(), linear_solver_.get(), matrix_.get());
       if (flag == CV_SUCCESS && nonlinear_solver_) flag = CVodeSetNonlinearSolver(memory(), nonlinear_solver_.get());
       if (flag == CV_SUCCESS && options_.max_step > 0) flag = CVodeSetMaxStep(memory(), options_.max_step);
       if (flag == CV_SUCCESS && options_.initial_step > 0) flag = CVodeSetInitStep(memory(), options_.initial_step);
@@ -152,8 +153,8 @@ class CvodeIntegrator {
     double t = 0;
     flag = CVode(memory(), t_stop, y_.get(), &t, CV_ONE_STEP);
     if (flag < 0) {
-      const IntegrationStatus s = flag == CV_TOO_MUCH_WORK ? IntegrationStatus::too_many_steps
-                                                            : IntegrationStatus::integrator_failure;
+      const IntegrationStatus s =
+          flag == CV_TOO_MUCH_WORK ? IntegrationStatus::too_many_steps : IntegrationStatus::integrator_failure;
       return failure(flag, current_time(), s);
     }
     r.time = t;

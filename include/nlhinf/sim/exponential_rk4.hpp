@@ -95,7 +95,8 @@ struct ExponentialBlock {
         norm = column > norm ? column : norm;
       }
       if (!finite) {
-        c.e = c.e_half = c.q = c.f1 = c.f2 = c.f3 = c.h_phi1 = Square::Constant(std::numeric_limits<Scalar>::quiet_NaN());
+        c.e = c.e_half = c.q = c.f1 = c.f2 = c.f3 = c.h_phi1 =
+            Square::Constant(std::numeric_limits<Scalar>::quiet_NaN());
         return c;
       }
       int s = 1;
@@ -163,8 +164,9 @@ struct ExponentialBlock {
 
   [[nodiscard]] bool finite() const noexcept {
     if constexpr (N > 0) {
-      return nlhinf::detail::all_finite(e) && nlhinf::detail::all_finite(e_half) && nlhinf::detail::all_finite(q) && nlhinf::detail::all_finite(f1) &&
-             nlhinf::detail::all_finite(f2) && nlhinf::detail::all_finite(f3) && nlhinf::detail::all_finite(h_phi1);
+      return nlhinf::detail::all_finite(e) && nlhinf::detail::all_finite(e_half) && nlhinf::detail::all_finite(q) &&
+             nlhinf::detail::all_finite(f1) && nlhinf::detail::all_finite(f2) && nlhinf::detail::all_finite(f3) &&
+             nlhinf::detail::all_finite(h_phi1);
     } else {
       return true;
     }
@@ -283,9 +285,9 @@ class ExponentialRk4 {
 
     State cs = a;
     const VehicleVector av = a.template head<vehicle_size>() - ref_v;
-    cs.template head<vehicle_size>() = ref_v + vehicle_rows(k.e_half, av, GustVector(a_g - gust_part(reference_))) +
-                                       vehicle_block(k.q).lazyProduct(VehicleVector(Scalar(2) * vehicle_part(nb) - vehicle_part(nx))) +
-                                       q_g;
+    cs.template head<vehicle_size>() =
+        ref_v + vehicle_rows(k.e_half, av, GustVector(a_g - gust_part(reference_))) +
+        vehicle_block(k.q).lazyProduct(VehicleVector(Scalar(2) * vehicle_part(nb) - vehicle_part(nx))) + q_g;
     set_gust(cs, end_g);
     cs.template tail<quadrature_size>() +=
         half * (Scalar(2) * nb.template tail<quadrature_size>() - nx.template tail<quadrature_size>());
@@ -317,8 +319,9 @@ class ExponentialRk4 {
   /// gust_remainder; the quadrature rows are f's); l_gust = L_vg (x_g − x_ref,g), given.
   [[nodiscard]] State vehicle_remainder(const State& x, const Noise& n, const VehicleVector& l_gust) const noexcept {
     State r = derivative_without_gust_rows(x, n);
-    r.template head<vehicle_size>() -=
-        VehicleVector(vehicle_block(l_).lazyProduct(VehicleVector(vehicle_part(x) - reference_.template head<vehicle_size>()))) + l_gust;
+    r.template head<vehicle_size>() -= VehicleVector(vehicle_block(l_).lazyProduct(
+                                           VehicleVector(vehicle_part(x) - reference_.template head<vehicle_size>()))) +
+                                       l_gust;
     return r;
   }
   /// f without the gust rows where the loop offers it (sim::ClosedLoop), else f.
@@ -375,7 +378,8 @@ class ExponentialRk4 {
     }
   }
   /// X_vv v + X_vg g.
-  [[nodiscard]] static VehicleVector vehicle_rows(const Jacobian& m, const VehicleVector& v, const GustVector& g) noexcept {
+  [[nodiscard]] static VehicleVector vehicle_rows(const Jacobian& m, const VehicleVector& v,
+                                                  const GustVector& g) noexcept {
     return VehicleVector(vehicle_block(m).lazyProduct(v)) + vehicle_gust(m, g);
   }
 

@@ -15,8 +15,7 @@ namespace nlhinf::sim {
 /// One classical RK4 step of size h for ẋ = f(x, n), n held.
 template <class System>
 [[nodiscard]] typename System::State rk4_step(const System& system, const typename System::State& x,
-                                              const typename System::Noise& n,
-                                              typename System::Scalar h) noexcept {
+                                              const typename System::Noise& n, typename System::Scalar h) noexcept {
   using State = typename System::State;
   using Scalar = typename System::Scalar;
   const Scalar half = h / Scalar(2);

@@ -44,39 +44,39 @@ namespace nlhinf::sim {
 
 /// The integrators of simulation.method.
 enum class Method {
-  adams,     ///< CVODE Adams–Moulton (variable step and order)
-  bdf,       ///< CVODE BDF (variable step and order)
-  rk4_hold,  ///< classical RK4, `substeps` equal steps per hold
+  adams,            ///< CVODE Adams–Moulton (variable step and order)
+  bdf,              ///< CVODE BDF (variable step and order)
+  rk4_hold,         ///< classical RK4, `substeps` equal steps per hold
   exponential_rk4,  ///< ETDRK4 on the trim linearization (sim/exponential_rk4.hpp), `substeps` per hold
 };
 
 /// How to integrate.
 struct SimulationOptions {
-  double duration = 1;      ///< T (s)
-  double output_step = 0.1; ///< output every output_step (s)
-  double hold = 0;          ///< noise hold Δt (s); 0 = no gust noise
+  double duration = 1;       ///< T (s)
+  double output_step = 0.1;  ///< output every output_step (s)
+  double hold = 0;           ///< noise hold Δt (s); 0 = no gust noise
   Method method = Method::adams;
-  int substeps = 4;         ///< rk4_hold, exponential_rk4: steps per hold
-  CvodeOptions cvode;       ///< CVODE tolerances and limits; cvode.max_steps bounds rk4_hold's steps too
+  int substeps = 4;    ///< rk4_hold, exponential_rk4: steps per hold
+  CvodeOptions cvode;  ///< CVODE tolerances and limits; cvode.max_steps bounds rk4_hold's steps too
 };
 
 /// Counters of a whole integration.
 struct SimulationStatistics {
-  long steps = 0;                     ///< integrator steps (RK4 substeps, or CVODE internal steps)
-  long rhs_evaluations = 0;           ///< right-hand sides, all purposes (CVODE's Jacobian ones included)
-  long jacobian_rhs_evaluations = 0;  ///< CVODE BDF: right-hand sides for difference-quotient Jacobians
-  long holds = 0;                     ///< hold intervals integrated
-  long restarts = 0;                  ///< CVODE re-initializations
-  long error_test_failures = 0;       ///< CVODE
+  long steps = 0;                           ///< integrator steps (RK4 substeps, or CVODE internal steps)
+  long rhs_evaluations = 0;                 ///< right-hand sides, all purposes (CVODE's Jacobian ones included)
+  long jacobian_rhs_evaluations = 0;        ///< CVODE BDF: right-hand sides for difference-quotient Jacobians
+  long holds = 0;                           ///< hold intervals integrated
+  long restarts = 0;                        ///< CVODE re-initializations
+  long error_test_failures = 0;             ///< CVODE
   long nonlinear_convergence_failures = 0;  ///< CVODE
 };
 
 /// How a simulation ended.
 struct SimulationReport {
   IntegrationStatus status = IntegrationStatus::ok;
-  double time = 0;        ///< time reached (the duration when ok)
-  int flag = 0;           ///< CVODE's flag of a CVODE failure, else 0
-  std::string message;    ///< what failed, empty when ok
+  double time = 0;      ///< time reached (the duration when ok)
+  int flag = 0;         ///< CVODE's flag of a CVODE failure, else 0
+  std::string message;  ///< what failed, empty when ok
   SimulationStatistics statistics;
 
   [[nodiscard]] bool ok() const noexcept { return status == IntegrationStatus::ok; }
@@ -95,8 +95,7 @@ struct has_loop_layout<System, std::void_t<decltype(System::gust_index), decltyp
 template <class System, class = void>
 struct is_sampled_loop : std::false_type {};
 template <class System>
-struct is_sampled_loop<System, std::void_t<decltype(System::is_sampled)>>
-    : std::bool_constant<System::is_sampled> {};
+struct is_sampled_loop<System, std::void_t<decltype(System::is_sampled)>> : std::bool_constant<System::is_sampled> {};
 
 /// exponential_rk4's integrator and coefficient types, or placeholders for other systems.
 template <class System, bool enabled = has_loop_layout<System>::value>
@@ -262,7 +261,8 @@ template <bool with_exponential = true, class Loop, class NoiseSource, class Sin
             ++j;
           }
           if (st.steps >= budget) return fail(IntegrationStatus::too_many_steps, a);
-          const State next = advance(static_cast<const State&>(x), n, h);  // h, as rk4_hold: bitwise the same trajectory
+          const State next =
+              advance(static_cast<const State&>(x), n, h);  // h, as rk4_hold: bitwise the same trajectory
           st.rhs_evaluations += 4;
           if (!nlhinf::detail::all_finite(next)) return fail(IntegrationStatus::non_finite_state, a);
           x = next;
@@ -315,7 +315,7 @@ template <bool with_exponential = true, class Loop, class NoiseSource, class Sin
       const bool at_end = r.flag == CV_TSTOP_RETURN || r.time >= t_end;
       const double reached = at_end ? t_end - tolerance : r.time;
       while (j < outputs.size() && outputs[j] <= reached && outputs[j] < t_end - tolerance) {
-        State y = x;  // (filled by interpolate; initialized for -Wmaybe-uninitialized)
+        State y = x;                                // (filled by interpolate; initialized for -Wmaybe-uninitialized)
         r = integrator.interpolate(outputs[j], y);  // CVODE's interpolant, within its tolerance
         if (!r.ok()) return finish(r);
         sink(outputs[j], static_cast<const State&>(y));

@@ -40,8 +40,7 @@ int main() {
   const MassPropertiesd body = scale.value.normalize(f16.value);
   const Trim<double> unit_trim = scale.value.normalize(trim);
   const DesignWeightsd weights{};  // γ = 2, every ρ = 1
-  const auto mode =
-      VelocityBodyRateModed::create(body, unit_trim, weights, ControlGains<double>{0.0356, 0.0281, 0.0});
+  const auto mode = VelocityBodyRateModed::create(body, unit_trim, weights, ControlGains<double>{0.0356, 0.0281, 0.0});
   if (!mode) {
     std::printf("VelocityBodyRateMode refused: %s\n", describe(mode.status));
     return 1;

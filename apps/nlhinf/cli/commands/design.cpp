@@ -23,7 +23,8 @@ struct Problem {
 template <class T>
 const T& checked(const Result<T>& r) {
   // The scenario was validated, so the core only refuses what validation missed: a bug.
-  if (!r.ok()) throw Error(ExitCode::failure, std::string("internal error: the core refused the design: ") + describe(r.status));
+  if (!r.ok())
+    throw Error(ExitCode::failure, std::string("internal error: the core refused the design: ") + describe(r.status));
   return r.value;
 }
 
@@ -77,9 +78,9 @@ Bounds analytic_bounds(Mode mode, const Problem& p, const DesignWeightsd& w, dou
 double scaled_bound(const std::optional<double>& bound, double margin, const char* gain, const Scenario& s) {
   const double value = margin * *bound;
   if (!std::isfinite(value) || !(value > 0))
-    throw Error(ExitCode::design_infeasible,
-                s.where("controller.design").str() + ": controller.design: no " + gain +
-                    " satisfies its analytic bound (bound = " + format_number(*bound) + ")");
+    throw Error(ExitCode::design_infeasible, s.where("controller.design").str() + ": controller.design: no " + gain +
+                                                 " satisfies its analytic bound (bound = " + format_number(*bound) +
+                                                 ")");
   return value;
 }
 
@@ -165,32 +166,31 @@ DesignResult optimized_design(const Scenario& s, const Problem& normalized, std:
                                     "lambda_max <= beta must certify lambda_max < 0) (got " +
                                         format_number(*c.beta) + ")"}});
   const DesignOptions options;
-  const DesignResult r = min_energy ? design_min_energy(problem, *c.beta, options)
-                                    : design_max_convergence(problem, *c.energy, options);
+  const DesignResult r =
+      min_energy ? design_min_energy(problem, *c.beta, options) : design_max_convergence(problem, *c.energy, options);
   switch (r.status) {
     case DesignStatus::ok: return r;
     case DesignStatus::infeasible: break;
     case DesignStatus::invalid_problem:  // the scenario was validated: a bug
-      throw Error(ExitCode::failure, std::string("internal error: nlhinf::design refused the problem: ") +
-                                         describe(r.problem_status));
+      throw Error(ExitCode::failure,
+                  std::string("internal error: nlhinf::design refused the problem: ") + describe(r.problem_status));
     case DesignStatus::optimizer_failed:
     case DesignStatus::certification_failed:
-      throw Error(ExitCode::numerical_failure, located(s, "controller.design") +
-                                                   describe(r.status) + " (nlopt_result " +
-                                                   std::to_string(r.nlopt_result) + ")");
+      throw Error(ExitCode::numerical_failure, located(s, "controller.design") + describe(r.status) +
+                                                   " (nlopt_result " + std::to_string(r.nlopt_result) + ")");
   }
   const std::string equation = certificate_equation(c.mode);
   const std::string best = gains_text(problem.mode, r.gains_bar);
   if (min_energy) {
-    infeasible.push_back(located(s, "controller.beta") + "no normalized gains up to " +
-                         short_number(options.max_gain) + " reach lambda_max_bar <= beta = " +
-                         format_number(*c.beta) + " (design min_energy, " + equation + ", normalized units)");
+    infeasible.push_back(located(s, "controller.beta") + "no normalized gains up to " + short_number(options.max_gain) +
+                         " reach lambda_max_bar <= beta = " + format_number(*c.beta) + " (design min_energy, " +
+                         equation + ", normalized units)");
     infeasible.push_back("the lowest lambda_max_bar found is " + short_number(r.lambda_max_bar) + " at " + best +
                          "; the row printed is that point (feasible = 0)");
   } else {
-    infeasible.push_back(located(s, "controller.energy") + "no gains with J = " +
-                         format_number(*c.energy) + " make the certificate negative definite (design max_convergence, " +
-                         equation + ", normalized units)");
+    infeasible.push_back(located(s, "controller.energy") + "no gains with J = " + format_number(*c.energy) +
+                         " make the certificate negative definite (design max_convergence, " + equation +
+                         ", normalized units)");
     std::string line = "the least lambda_max_bar on J = " + format_number(*c.energy) + " is " +
                        short_number(r.lambda_max_bar) + ", at " + best;
     std::string floor;
@@ -211,11 +211,10 @@ DesignResult optimized_design(const Scenario& s, const Problem& normalized, std:
 
 const std::vector<std::string>& design_columns() {
   static const std::vector<std::string> columns{
-      "mode", "design", "gamma", "rho_sigma", "rho_omega", "rho_eta", "rho_u",
-      "c_sigma_bar", "c_omega_bar", "c_omega_eps_bar", "c_eta_bar",
-      "c_sigma", "c_omega", "c_omega_eps", "c_eta",
-      "bound_c_sigma_bar", "bound_c_omega_bar", "bound_c_omega_eps_bar",
-      "lambda_max", "lambda_max_bar", "J", "feasible"};
+      "mode",       "design",         "gamma",       "rho_sigma",         "rho_omega",         "rho_eta",
+      "rho_u",      "c_sigma_bar",    "c_omega_bar", "c_omega_eps_bar",   "c_eta_bar",         "c_sigma",
+      "c_omega",    "c_omega_eps",    "c_eta",       "bound_c_sigma_bar", "bound_c_omega_bar", "bound_c_omega_eps_bar",
+      "lambda_max", "lambda_max_bar", "J",           "feasible"};
   return columns;
 }
 
@@ -288,14 +287,28 @@ DesignRow compute_design(const Scenario& s) {
 CsvTable design_table(const DesignRow& r) {
   CsvTable table(design_columns());
   const DesignWeightsd& w = r.weights;
-  table.add_row({std::string(name_of(r.mode)), std::string(name_of(r.design)), format_number(w.gamma),
-                 format_number(w.rho_sigma), format_number(w.rho_omega), format_number(w.rho_eta),
-                 format_number(w.rho_u), format_optional(r.c_sigma_bar), format_optional(r.c_omega_bar),
-                 format_optional(r.c_omega_eps_bar), format_optional(r.c_eta_bar), format_optional(r.c_sigma),
-                 format_optional(r.c_omega), format_optional(r.c_omega_eps), format_optional(r.c_eta),
-                 format_optional(r.bound_c_sigma_bar), format_optional(r.bound_c_omega_bar),
-                 format_optional(r.bound_c_omega_eps_bar), format_number(r.lambda_max), format_number(r.lambda_max_bar),
-                 format_number(r.J), r.feasible ? "1" : "0"});
+  table.add_row({std::string(name_of(r.mode)),
+                 std::string(name_of(r.design)),
+                 format_number(w.gamma),
+                 format_number(w.rho_sigma),
+                 format_number(w.rho_omega),
+                 format_number(w.rho_eta),
+                 format_number(w.rho_u),
+                 format_optional(r.c_sigma_bar),
+                 format_optional(r.c_omega_bar),
+                 format_optional(r.c_omega_eps_bar),
+                 format_optional(r.c_eta_bar),
+                 format_optional(r.c_sigma),
+                 format_optional(r.c_omega),
+                 format_optional(r.c_omega_eps),
+                 format_optional(r.c_eta),
+                 format_optional(r.bound_c_sigma_bar),
+                 format_optional(r.bound_c_omega_bar),
+                 format_optional(r.bound_c_omega_eps_bar),
+                 format_number(r.lambda_max),
+                 format_number(r.lambda_max_bar),
+                 format_number(r.J),
+                 r.feasible ? "1" : "0"});
   return table;
 }
 
@@ -303,9 +316,9 @@ std::string design_warning(const DesignRow& r) {
   if (!r.infeasible.empty()) throw Error(ExitCode::design_infeasible, r.infeasible);
   if (r.feasible) return {};
   const bool in_normalized = r.gains == GainUnits::normalized;
-  return std::string("the certificate is not negative definite: ") + (in_normalized ? "lambda_max_bar = " : "lambda_max = ") +
-         format_number(r.lambda_max_design_units()) + " >= 0 (" + certificate_equation(r.mode) + ", " +
-         (in_normalized ? "normalized" : "physical") +
+  return std::string("the certificate is not negative definite: ") +
+         (in_normalized ? "lambda_max_bar = " : "lambda_max = ") + format_number(r.lambda_max_design_units()) +
+         " >= 0 (" + certificate_equation(r.mode) + ", " + (in_normalized ? "normalized" : "physical") +
          " units), so these gains do not guarantee the L2-gain bound gamma (feasible = 0)";
 }
 

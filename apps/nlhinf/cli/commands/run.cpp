@@ -32,18 +32,16 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kPi = 3.14159265358979323846;
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 // ---- settings ---------------------------------------------------------------------------------
 
 /// The run's settings with every default applied (docs/simulation.md, "Scenario keys").
 struct Settings {
   sim::SimulationOptions options;
-  double sample_time = 0.01;   ///< gust.sample_time
-  std::uint64_t seed = 1;      ///< gust.seed
-  bool substeps_given = false; ///< else chosen from the closed loop's stiffness (auto_substeps)
+  double sample_time = 0.01;    ///< gust.sample_time
+  std::uint64_t seed = 1;       ///< gust.seed
+  bool substeps_given = false;  ///< else chosen from the closed loop's stiffness (auto_substeps)
 };
 
 /// Default integrator for a gust scenario when simulation.method is not given (docs/simulation.md,
@@ -64,10 +62,10 @@ Settings resolve(const Scenario& s) {
   r.seed = static_cast<std::uint64_t>(s.gust.seed.value_or(1));
   o.hold = s.gust.model == GustModel::none ? 0.0 : r.sample_time;
   if (sim.method) {
-    o.method = *sim.method == IntegrationMethod::bdf      ? sim::Method::bdf
-               : *sim.method == IntegrationMethod::rk4_hold ? sim::Method::rk4_hold
+    o.method = *sim.method == IntegrationMethod::bdf               ? sim::Method::bdf
+               : *sim.method == IntegrationMethod::rk4_hold        ? sim::Method::rk4_hold
                : *sim.method == IntegrationMethod::exponential_rk4 ? sim::Method::exponential_rk4
-                                                            : sim::Method::adams;
+                                                                   : sim::Method::adams;
   } else {
     o.method = s.gust.model == GustModel::none ? sim::Method::adams : kGustDefault;
   }
@@ -169,7 +167,7 @@ struct Outcome {
   sim::SimulationReport report;
   RunMetrics metrics;
   RunStatistics statistics;
-  double csv_seconds = 0;  ///< of which formatting CSV rows
+  double csv_seconds = 0;                    ///< of which formatting CSV rows
   std::optional<sim::SampleCounts> samples;  ///< a sampled loop's counts at T
 };
 
@@ -200,7 +198,8 @@ Outcome integrate(const Loop& loop, const typename Loop::State& x0, const sim::S
     const sim::LoopSample<double> s = loop.sample(y);
     m.peak_h1 = std::max(m.peak_h1, s.h1);
     m.peak_h1_bar = std::max(m.peak_h1_bar, s.h1_bar);
-    if constexpr (Loop::attitude_size > 0) m.max_quaternion_drift = std::max(m.max_quaternion_drift, std::abs(s.attitude.norm() - 1));
+    if constexpr (Loop::attitude_size > 0)
+      m.max_quaternion_drift = std::max(m.max_quaternion_drift, std::abs(s.attitude.norm() - 1));
     {
       const auto row_start = Clock::now();
       csv->row(t, s, loop.trim(), Loop::LawType::has_lyapunov, Loop::GustType::has_gust_velocities);
@@ -236,9 +235,9 @@ Outcome integrate(const Loop& loop, const typename Loop::State& x0, const sim::S
 /// Error(numerical_failure) naming the time reached.
 [[noreturn]] void integrator_failed(const Scenario& s, const sim::SimulationReport& r, double duration,
                                     const char* which) {
-  std::string text = s.where("simulation").str() + ": simulation: the integrator failed at t = " +
-                     format_number(r.time) + " s (of " + format_number(duration) + " s)" + which + ": " +
-                     sim::describe(r.status);
+  std::string text = s.where("simulation").str() +
+                     ": simulation: the integrator failed at t = " + format_number(r.time) + " s (of " +
+                     format_number(duration) + " s)" + which + ": " + sim::describe(r.status);
   if (r.flag != 0) text += " (CVODE flag " + std::to_string(r.flag) + ")";
   if (!r.message.empty()) text += ": " + r.message;
   if (r.status == sim::IntegrationStatus::too_many_steps)
@@ -288,10 +287,10 @@ std::string method_name(sim::Method m) {
 /// `sample_period` > 0: a sampled-data controller cuts the holds at its samples (sim::simulate).
 std::string integrator_text(const sim::SimulationOptions& o, bool substeps_given, double sample_period = 0) {
   std::string text = method_name(o.method);
-  const std::string per_hold =
-      sample_period > 0 ? " per segment (" + format_number(o.hold > 0 ? o.hold : o.output_step) +
-                              " s holds cut at the " + format_number(sample_period) + " s samples)"
-                        : " per " + format_number(o.hold > 0 ? o.hold : o.output_step) + " s hold";
+  const std::string per_hold = sample_period > 0
+                                   ? " per segment (" + format_number(o.hold > 0 ? o.hold : o.output_step) +
+                                         " s holds cut at the " + format_number(sample_period) + " s samples)"
+                                   : " per " + format_number(o.hold > 0 ? o.hold : o.output_step) + " s hold";
   if (o.method == sim::Method::exponential_rk4) {
     text += ", " + std::to_string(o.substeps) + (o.substeps == 1 ? " step per " : " steps per ") +
             format_number(o.hold > 0 ? o.hold : o.output_step) + " s hold (ETDRK4 on the trim linearization)";
@@ -299,10 +298,11 @@ std::string integrator_text(const sim::SimulationOptions& o, bool substeps_given
     text += ", " + std::to_string(o.substeps) + " substeps" + per_hold +
             (substeps_given ? "" : " (chosen from the loop's stiffness)");
   } else {
-    text += std::string(" (CVODE") + (sample_period > 0 ? ", re-initialized at every sample" : "") +
-            "), rtol = " + format_number(o.cvode.rtol) + ", atol = " + format_number(o.cvode.atol) +
-            ", max_step = " + (o.cvode.max_step > 0 ? format_number(o.cvode.max_step) : std::string("none")) +
-            ", initial_step = " + (o.cvode.initial_step > 0 ? format_number(o.cvode.initial_step) : std::string("auto"));
+    text +=
+        std::string(" (CVODE") + (sample_period > 0 ? ", re-initialized at every sample" : "") +
+        "), rtol = " + format_number(o.cvode.rtol) + ", atol = " + format_number(o.cvode.atol) +
+        ", max_step = " + (o.cvode.max_step > 0 ? format_number(o.cvode.max_step) : std::string("none")) +
+        ", initial_step = " + (o.cvode.initial_step > 0 ? format_number(o.cvode.initial_step) : std::string("auto"));
   }
   text += ", max_steps = " + std::to_string(o.cvode.max_steps);
   return text;
@@ -314,8 +314,7 @@ void run_loop(Context& c, const Loop& loop, MakeNoise make_noise) {
   const Scenario& s = c.scenario;
   RunResult& result = c.result;
   sim::SimulationOptions options = c.settings.options;
-  const typename Loop::State x0 =
-      loop.initial_state(s.initial.velocity_error, s.initial.rate_error, c.q0);
+  const typename Loop::State x0 = loop.initial_state(s.initial.velocity_error, s.initial.rate_error, c.q0);
   if (options.method == sim::Method::rk4_hold && !c.settings.substeps_given)
     options.substeps = auto_substeps(loop, x0, options.hold > 0 ? options.hold : options.output_step);
   double sample_period = 0;
@@ -331,8 +330,8 @@ void run_loop(Context& c, const Loop& loop, MakeNoise make_noise) {
   csv.comment("mode: " + std::string(name_of(s.controller.mode)) + c.gains_text);
   csv.comment("disturbance: " + result.disturbance);
   csv.comment("integrator: " + result.integrator);
-  csv.comment("duration: " + format_number(options.duration) + " s, output_step: " + format_number(options.output_step) +
-              " s, units: " + std::string(name_of(s.units)));
+  csv.comment("duration: " + format_number(options.duration) +
+              " s, output_step: " + format_number(options.output_step) + " s, units: " + std::string(name_of(s.units)));
   if (s.controller.sample_rate) csv.comment("controller: " + result.controller);
   csv.header();
 
@@ -439,24 +438,26 @@ void run_law(Context& c, const Law& law, const Law& normalized_law) {
       return;
     }
     case GustModel::dryden: {
-      if constexpr (std::is_same_v<Law, sim::HoverLaw<double>> || std::is_same_v<Law, sim::HoverVelocityOnlyLaw<double>>) {
+      if constexpr (std::is_same_v<Law, sim::HoverLaw<double>> ||
+                    std::is_same_v<Law, sim::HoverVelocityOnlyLaw<double>>) {
         break;  // unreachable (not instantiated): the loader refuses Dryden at hover (ERRATA 13)
       } else {
         const double length = *s.gust.scale_length;
         const bool given = s.gust.intensity.has_value();
-        const double sigma_w = given ? *s.gust.intensity
-                                     : thunderstorm_intensity(length, s.units == Units::si ? UnitSystem::si
-                                                                                           : UnitSystem::imperial);
+        const double sigma_w =
+            given ? *s.gust.intensity
+                  : thunderstorm_intensity(length, s.units == Units::si ? UnitSystem::si : UnitSystem::imperial);
         const DrydenParametersd p{trim.velocity.norm(), length, sigma_w, s.vehicle.span.value_or(0.0)};
         const auto filter = DrydenFilterd::create(p, dt);
         if (!filter.ok())
-          throw ScenarioError({Diagnostic{s.where("gust.model"), "gust.model",
-                                          std::string("the Dryden filters refuse these inputs: ") + describe(filter.status)}});
-        c.result.disturbance = "dryden (Eq. 56 of the Eq. 54 gust velocities), L_w = " + format_number(length) + " " +
-                               length_unit + ", sigma_w = " + format_number(sigma_w) + " " + speed_unit +
-                               (given ? " (gust.intensity)" : " (Eq. 55)") + ", V_t = |Sigma0| = " +
-                               format_number(p.speed) + " " + speed_unit + ", b = " + format_number(p.span) + " " +
-                               length_unit + ", noise held " + format_number(dt) + " s, seed " + std::to_string(seed);
+          throw ScenarioError(
+              {Diagnostic{s.where("gust.model"), "gust.model",
+                          std::string("the Dryden filters refuse these inputs: ") + describe(filter.status)}});
+        c.result.disturbance =
+            "dryden (Eq. 56 of the Eq. 54 gust velocities), L_w = " + format_number(length) + " " + length_unit +
+            ", sigma_w = " + format_number(sigma_w) + " " + speed_unit + (given ? " (gust.intensity)" : " (Eq. 55)") +
+            ", V_t = |Sigma0| = " + format_number(p.speed) + " " + speed_unit + ", b = " + format_number(p.span) + " " +
+            length_unit + ", noise held " + format_number(dt) + " s, seed " + std::to_string(seed);
         const sim::DrydenGust<double> gust(filter.value);
         const sim::ClosedLoop<Law, sim::DrydenGust<double>> loop(body, trim, law, normalized_law, n, gust);
         run_controlled(c, loop, [&] {
@@ -472,22 +473,22 @@ void run_law(Context& c, const Law& law, const Law& normalized_law) {
       p.correlation_time.setConstant(*s.gust.correlation_time);
       const auto filter = GaussMarkovFilterd::create(p, dt);
       if (!filter.ok())
-        throw ScenarioError({Diagnostic{s.where("gust.model"), "gust.model",
-                                        std::string("the Gauss-Markov filters refuse these inputs: ") +
-                                            describe(filter.status)}});
+        throw ScenarioError(
+            {Diagnostic{s.where("gust.model"), "gust.model",
+                        std::string("the Gauss-Markov filters refuse these inputs: ") + describe(filter.status)}});
       const std::string force = s.units == Units::si ? "N" : "lbf";
       const std::string moment = s.units == Units::si ? "N*m" : "ft*lbf";
-      c.result.disturbance = "gauss_markov (body-axis force and moment), rms force [" +
-                             format_number(p.intensity(0)) + ", " + format_number(p.intensity(1)) + ", " +
-                             format_number(p.intensity(2)) + "] " + force + ", rms moment [" +
-                             format_number(p.intensity(3)) + ", " + format_number(p.intensity(4)) + ", " +
-                             format_number(p.intensity(5)) + "] " + moment + ", correlation time " +
-                             format_number(p.correlation_time(0)) + " s, noise held " + format_number(dt) +
-                             " s, seed " + std::to_string(seed);
+      c.result.disturbance = "gauss_markov (body-axis force and moment), rms force [" + format_number(p.intensity(0)) +
+                             ", " + format_number(p.intensity(1)) + ", " + format_number(p.intensity(2)) + "] " +
+                             force + ", rms moment [" + format_number(p.intensity(3)) + ", " +
+                             format_number(p.intensity(4)) + ", " + format_number(p.intensity(5)) + "] " + moment +
+                             ", correlation time " + format_number(p.correlation_time(0)) + " s, noise held " +
+                             format_number(dt) + " s, seed " + std::to_string(seed);
       const sim::GaussMarkovGust<double> gust(filter.value);
       const sim::ClosedLoop<Law, sim::GaussMarkovGust<double>> loop(body, trim, law, normalized_law, n, gust);
       run_controlled(c, loop, [&] {
-        return [source = HeldNoiseSource<GaussMarkovFilterd>(seed, 0, filter.value)]() mutable { return source.next(); };
+        return
+            [source = HeldNoiseSource<GaussMarkovFilterd>(seed, 0, filter.value)]() mutable { return source.next(); };
       });
       return;
     }
@@ -497,7 +498,9 @@ void run_law(Context& c, const Law& law, const Law& normalized_law) {
 
 template <class T>
 const T& checked(const Result<T>& r) {
-  if (!r.ok()) throw Error(ExitCode::failure, std::string("internal error: the core refused the run's law: ") + describe(r.status));
+  if (!r.ok())
+    throw Error(ExitCode::failure,
+                std::string("internal error: the core refused the run's law: ") + describe(r.status));
   return r.value;
 }
 
@@ -521,10 +524,10 @@ std::string gains_text(const DesignRow& row) {
 }  // namespace
 
 const std::vector<std::string>& run_columns() {
-  static const std::vector<std::string> columns{
-      "t",  "u",  "v",  "w",  "p",  "q",  "r",  "U",  "V",  "W",  "P",  "Q",  "R",
-      "eta", "eps1", "eps2", "eps3", "fx", "fy", "fz", "l",  "m",  "n",  "dx", "dy", "dz",
-      "dl", "dm", "dn", "gu", "gv", "gw", "gp", "gq", "gr", "h1", "E"};
+  static const std::vector<std::string> columns{"t",  "u",  "v",  "w",   "p",    "q",    "r",    "U",  "V",  "W",
+                                                "P",  "Q",  "R",  "eta", "eps1", "eps2", "eps3", "fx", "fy", "fz",
+                                                "l",  "m",  "n",  "dx",  "dy",   "dz",   "dl",   "dm", "dn", "gu",
+                                                "gv", "gw", "gp", "gq",  "gr",   "h1",   "E"};
   return columns;
 }
 
@@ -565,9 +568,9 @@ RunResult compute_run(const Scenario& s, const std::vector<std::string>& overrid
     const DesignRow row = request.design != nullptr ? *request.design : compute_design(s);
     result.design = row;
     if (!row.feasible)
-      result.warnings.push_back("the gains do not satisfy the certificate (lambda_max_bar = " +
-                                format_number(row.lambda_max_bar) +
-                                " >= 0): the L2-gain bound gamma is not guaranteed for this run");
+      result.warnings.push_back(
+          "the gains do not satisfy the certificate (lambda_max_bar = " + format_number(row.lambda_max_bar) +
+          " >= 0): the L2-gain bound gamma is not guaranteed for this run");
     c.gains_text = gains_text(row);
     const ControlGains<double> phys{row.c_sigma.value_or(0), row.c_omega.value_or(0), row.c_omega_eps.value_or(0)};
     const ControlGains<double> bar{row.c_sigma_bar.value_or(0), row.c_omega_bar.value_or(0),
@@ -623,12 +626,14 @@ std::string run_summary(const RunResult& r) {
     o << ", one segment (no noise holds)";
   } else {
     o << ", " << st.holds << " holds";
-    if (st.holds > 0) o << " (" << short_num(double(st.rhs_evaluations) / double(st.holds)) << " right-hand sides per hold)";
+    if (st.holds > 0)
+      o << " (" << short_num(double(st.rhs_evaluations) / double(st.holds)) << " right-hand sides per hold)";
   }
   o << '\n';
   const RunMetrics& m = r.metrics;
-  o << "  rms h1 = " << short_num(m.rms_h1) << " (physical), " << short_num(m.rms_h1_bar) << " (normalized); peak h1 = "
-    << short_num(m.peak_h1) << " (physical), " << short_num(m.peak_h1_bar) << " (normalized)\n";
+  o << "  rms h1 = " << short_num(m.rms_h1) << " (physical), " << short_num(m.rms_h1_bar)
+    << " (normalized); peak h1 = " << short_num(m.peak_h1) << " (physical), " << short_num(m.peak_h1_bar)
+    << " (normalized)\n";
   o << "  L2 gain (normalized, sqrt(int z'z / int d'd), z = [h1; rho_u u]) = " << short_num(m.l2_gain);
   if (r.open_loop) o << "; open loop (u = 0, same gusts) = " << short_num(r.open_loop->l2_gain);
   o << '\n';
@@ -642,13 +647,14 @@ std::string run_summary(const RunResult& r) {
   }
   o << "  final: |sigma| = " << short_num(m.final_sigma) << ", |omega| = " << short_num(m.final_omega) << " rad/s";
   if (!std::isnan(m.final_attitude_deg))
-    o << ", attitude error = " << short_num(m.final_attitude_deg) << " deg (max | |q| - 1 | = "
-      << short_num(m.max_quaternion_drift) << ")";
+    o << ", attitude error = " << short_num(m.final_attitude_deg)
+      << " deg (max | |q| - 1 | = " << short_num(m.max_quaternion_drift) << ")";
   if (!std::isnan(m.final_lyapunov)) o << ", E = " << num(m.final_lyapunov);
   o << '\n';
   o << "  wall time: " << short_num(r.total_seconds * 1e3) << " ms (closed loop " << short_num(st.wall_seconds * 1e3)
     << " ms, of which CSV rows " << short_num(r.csv_seconds * 1e3) << " ms";
-  if (r.open_loop_statistics) o << ", open-loop twin " << short_num(r.open_loop_statistics->wall_seconds * 1e3) << " ms";
+  if (r.open_loop_statistics)
+    o << ", open-loop twin " << short_num(r.open_loop_statistics->wall_seconds * 1e3) << " ms";
   o << ")\n";
   return o.str();
 }

@@ -28,17 +28,17 @@ namespace nlhinf::cli {
 
 /// Metrics of one integration (closed loop, or its open-loop twin).
 struct RunMetrics {
-  double rms_h1 = 0;             ///< sqrt(∫h1² dt / T), physical
-  double rms_h1_bar = 0;         ///< sqrt(∫h̄1² dt̄ / T̄), normalized
-  double l2_gain = 0;            ///< sqrt(∫z̄ᵀz̄ dt̄ / ∫d̄ᵀd̄ dt̄), normalized (ERRATA 14); NaN when ∫d̄ᵀd̄ = 0
-  double z_energy = 0;           ///< ∫z̄ᵀz̄ dt̄, z̄ = [h̄1; ρu ū]
-  double d_energy = 0;           ///< ∫d̄ᵀd̄ dt̄
-  double peak_h1 = 0;            ///< max of h1 over the output times, physical
-  double peak_h1_bar = 0;        ///< the same, normalized
-  double final_sigma = 0;        ///< ‖σ(T)‖
-  double final_omega = 0;        ///< ‖ω(T)‖
-  double final_attitude_deg = 0; ///< D(T) = 2 arccos|η| in degrees (NaN without attitude state)
-  double final_lyapunov = 0;     ///< E(x(T)), physical (NaN without a Lyapunov function)
+  double rms_h1 = 0;      ///< sqrt(∫h1² dt / T), physical
+  double rms_h1_bar = 0;  ///< sqrt(∫h̄1² dt̄ / T̄), normalized
+  double l2_gain = 0;  ///< sqrt(∫z̄ᵀz̄ dt̄ / ∫d̄ᵀd̄ dt̄), normalized (ERRATA 14); NaN when ∫d̄ᵀd̄ = 0
+  double z_energy = 0;              ///< ∫z̄ᵀz̄ dt̄, z̄ = [h̄1; ρu ū]
+  double d_energy = 0;              ///< ∫d̄ᵀd̄ dt̄
+  double peak_h1 = 0;               ///< max of h1 over the output times, physical
+  double peak_h1_bar = 0;           ///< the same, normalized
+  double final_sigma = 0;           ///< ‖σ(T)‖
+  double final_omega = 0;           ///< ‖ω(T)‖
+  double final_attitude_deg = 0;    ///< D(T) = 2 arccos|η| in degrees (NaN without attitude state)
+  double final_lyapunov = 0;        ///< E(x(T)), physical (NaN without a Lyapunov function)
   double max_quaternion_drift = 0;  ///< max over the output times of |‖q‖ − 1|
 };
 
@@ -62,29 +62,29 @@ struct SampledRunStatistics {
 
 /// What `run` computed.
 struct RunResult {
-  std::string csv;                       ///< the whole `run` CSV, metadata lines included
-  std::size_t rows = 0;                  ///< data rows
-  RunMetrics metrics;                    ///< the closed loop (or the open loop of mode open_loop)
+  std::string csv;       ///< the whole `run` CSV, metadata lines included
+  std::size_t rows = 0;  ///< data rows
+  RunMetrics metrics;    ///< the closed loop (or the open loop of mode open_loop)
   RunStatistics statistics;
-  std::optional<RunMetrics> open_loop;   ///< the open-loop twin under the same gusts
+  std::optional<RunMetrics> open_loop;  ///< the open-loop twin under the same gusts
   std::optional<RunStatistics> open_loop_statistics;
-  std::string integrator;                ///< e.g. "rk4_hold, 18 substeps per 0.01 s hold"
-  std::string twin_integrator;           ///< the open-loop twin's (its own default substeps)
-  std::string disturbance;               ///< e.g. "dryden, L_w = 1750 ft, sigma_w = 21 ft/s (Eq. 55), seed 1"
+  std::string integrator;       ///< e.g. "rk4_hold, 18 substeps per 0.01 s hold"
+  std::string twin_integrator;  ///< the open-loop twin's (its own default substeps)
+  std::string disturbance;      ///< e.g. "dryden, L_w = 1750 ft, sigma_w = 21 ft/s (Eq. 55), seed 1"
   double duration = 0;
-  double csv_seconds = 0;                ///< wall time of formatting the CSV rows (part of the closed loop's)
-  double total_seconds = 0;              ///< wall time of compute_run
-  std::vector<std::string> warnings;     ///< e.g. keys the mode ignores
-  std::optional<DesignRow> design;       ///< the gains simulated (empty for mode open_loop)
-  std::string controller;                ///< "continuous law" or the sampled controller's rate and limits
+  double csv_seconds = 0;                       ///< wall time of formatting the CSV rows (part of the closed loop's)
+  double total_seconds = 0;                     ///< wall time of compute_run
+  std::vector<std::string> warnings;            ///< e.g. keys the mode ignores
+  std::optional<DesignRow> design;              ///< the gains simulated (empty for mode open_loop)
+  std::string controller;                       ///< "continuous law" or the sampled controller's rate and limits
   std::optional<SampledRunStatistics> sampled;  ///< the sampled controller's counts (controller.sample_rate)
 };
 
 /// What compute_run should do besides the closed loop.
 struct RunRequest {
-  bool open_loop_twin = true;        ///< also simulate u = 0 under the same gusts (gust scenarios)
-  bool csv = true;                   ///< format the time-series CSV (false: metrics only)
-  const DesignRow* design = nullptr; ///< the scenario's design, already computed (else compute_design)
+  bool open_loop_twin = true;         ///< also simulate u = 0 under the same gusts (gust scenarios)
+  bool csv = true;                    ///< format the time-series CSV (false: metrics only)
+  const DesignRow* design = nullptr;  ///< the scenario's design, already computed (else compute_design)
 };
 
 /// The CONTRACT.md column names of the `run` CSV, in order.

@@ -101,7 +101,8 @@ void parallel_for(std::size_t count, unsigned jobs, Fn&& fn, Tick&& tick) {
     }
   };
   // Workers on their own threads (even one), so this thread can draw the progress.
-  const unsigned threads = static_cast<unsigned>(std::min<std::size_t>(std::max(1u, jobs), std::max<std::size_t>(count, 1)));
+  const unsigned threads =
+      static_cast<unsigned>(std::min<std::size_t>(std::max(1u, jobs), std::max<std::size_t>(count, 1)));
   std::vector<std::thread> pool;
   pool.reserve(threads);
   for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
@@ -120,7 +121,7 @@ void parallel_for(std::size_t count, unsigned jobs, Fn&& fn, Tick&& tick) {
 }
 
 struct Point {
-  std::size_t value = 0;   ///< index into sweep.values
+  std::size_t value = 0;  ///< index into sweep.values
   std::int64_t seed = 1;
   std::size_t design = 0;  ///< index into the designs
 };
@@ -186,9 +187,9 @@ class ProgressLine {
 }  // namespace
 
 const std::vector<std::string>& sweep_columns() {
-  static const std::vector<std::string> columns{"seed",   "design",       "c_sigma_bar", "c_omega_bar",
-                                                "rms_h1", "rms_h1_bar",   "rms_h1_open", "l2_gain",
-                                                "l2_gain_open", "max_h1", "status"};
+  static const std::vector<std::string> columns{"seed",         "design",     "c_sigma_bar", "c_omega_bar",
+                                                "rms_h1",       "rms_h1_bar", "rms_h1_open", "l2_gain",
+                                                "l2_gain_open", "max_h1",     "status"};
   return columns;
 }
 
@@ -200,8 +201,8 @@ Shard parse_shard(const std::string& text) {
     return true;
   };
   Shard s;
-  if (slash == std::string::npos || !number(text.substr(0, slash), s.index) || !number(text.substr(slash + 1), s.count) ||
-      s.count == 0 || s.index == 0 || s.index > s.count)
+  if (slash == std::string::npos || !number(text.substr(0, slash), s.index) ||
+      !number(text.substr(slash + 1), s.count) || s.count == 0 || s.index == 0 || s.index > s.count)
     throw Error(ExitCode::usage, "--shard: expected K/N with 1 <= K <= N (e.g. --shard 2/8), got \"" + text + "\"");
   return s;
 }
@@ -230,7 +231,8 @@ SweepResult compute_sweep(const std::string& path, const std::vector<Override>& 
   const std::vector<std::int64_t> seeds =
       spec.seeds.empty() ? std::vector<std::int64_t>{base.gust.seed.value_or(1)} : spec.seeds;
   const bool designs_given = !spec.designs.empty();
-  const std::vector<DesignMethod> designs = designs_given ? spec.designs : std::vector<DesignMethod>{base.controller.design};
+  const std::vector<DesignMethod> designs =
+      designs_given ? spec.designs : std::vector<DesignMethod>{base.controller.design};
   const bool open_loop = base.controller.mode == Mode::open_loop;
 
   // Every (value, design) scenario, validated before anything runs.
@@ -252,9 +254,7 @@ SweepResult compute_sweep(const std::string& path, const std::vector<Override>& 
   SweepResult result{CsvTable(std::move(columns)), 0, 0, 0, 0, {}, 0, 1};
   result.points = V * S * D;
   const PointRange range = shard_range(result.points, options.shard);
-  const auto point_at = [&](std::size_t p) {
-    return Point{p / (S * D), seeds[(p / D) % S], p % D};
-  };
+  const auto point_at = [&](std::size_t p) { return Point{p / (S * D), seeds[(p / D) % S], p % D}; };
   const unsigned jobs = options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
   result.jobs = jobs;
 
@@ -304,7 +304,8 @@ SweepResult compute_sweep(const std::string& path, const std::vector<Override>& 
         Scenario s = scenario_of(pt.value, pt.design);
         s.gust.seed = pt.seed;
         PointOutcome& out = outcomes[i];
-        out.fields = {csv_value(spec.values[pt.value]), format_number(pt.seed), std::string(name_of(designs[pt.design]))};
+        out.fields = {csv_value(spec.values[pt.value]), format_number(pt.seed),
+                      std::string(name_of(designs[pt.design]))};
         const DesignRow* row = nullptr;
         if (!open_loop) {
           const DesignOutcome& design = design_outcomes[design_slot.at(design_key(pt))];
@@ -341,7 +342,8 @@ SweepResult compute_sweep(const std::string& path, const std::vector<Override>& 
           fail_point(out.fields, "integrator_failure");
           out.message = "point " + std::to_string(p + 1) + " (" + spec.parameter + " = " +
                         csv_value(spec.values[pt.value]) + ", seed " + format_number(pt.seed) + ", design " +
-                        std::string(name_of(designs[pt.design])) + "): " + (e.lines().empty() ? e.what() : e.lines()[0]);
+                        std::string(name_of(designs[pt.design])) +
+                        "): " + (e.lines().empty() ? e.what() : e.lines()[0]);
         }
       },
       tick(design_keys.size()));
@@ -390,14 +392,14 @@ void run_sweep(const CommandOptions& options, unsigned jobs, const std::string& 
   const PointRange range = shard_range(r.points, o.shard);
   summary << "sweep: " << (range.last - range.first) << " of " << r.points << " points";
   if (o.shard.count > 1) summary << " (shard " << o.shard.index << "/" << o.shard.count << ")";
-  summary << ", " << r.jobs << (r.jobs == 1 ? " thread" : " threads") << ", " << format_number(std::round(r.seconds * 1e3) / 1e3)
-          << " s; " << r.uncertified << " uncertified, " << r.no_gains << " without gains, " << r.integrator_failures
-          << " integrator failures\n";
+  summary << ", " << r.jobs << (r.jobs == 1 ? " thread" : " threads") << ", "
+          << format_number(std::round(r.seconds * 1e3) / 1e3) << " s; " << r.uncertified << " uncertified, "
+          << r.no_gains << " without gains, " << r.integrator_failures << " integrator failures\n";
   for (const std::string& m : r.messages) summary << "warning: " << m << '\n';
   if (r.integrator_failures > 0)
-    throw Error(ExitCode::numerical_failure,
-                std::to_string(r.integrator_failures) + " sweep point(s) failed to integrate (status integrator_failure; "
-                                                        "the CSV was written whole)");
+    throw Error(ExitCode::numerical_failure, std::to_string(r.integrator_failures) +
+                                                 " sweep point(s) failed to integrate (status integrator_failure; "
+                                                 "the CSV was written whole)");
 }
 
 }  // namespace nlhinf::cli

@@ -61,8 +61,8 @@ struct SweepOptions {
 
 /// What a sweep computed.
 struct SweepResult {
-  CsvTable table;                     ///< header + rows of this shard (no metadata lines)
-  std::size_t points = 0;             ///< in the whole sweep
+  CsvTable table;          ///< header + rows of this shard (no metadata lines)
+  std::size_t points = 0;  ///< in the whole sweep
   std::size_t integrator_failures = 0;
   std::size_t uncertified = 0;
   std::size_t no_gains = 0;

@@ -20,7 +20,8 @@ namespace nlhinf::detail {
 /// the constraints of one point separately) and counting the evaluations.
 class GroupEvaluator {
  public:
-  explicit GroupEvaluator(const DesignProblem& problem) noexcept : problem_(&problem), n_(decision_size(problem.mode)) {}
+  explicit GroupEvaluator(const DesignProblem& problem) noexcept
+      : problem_(&problem), n_(decision_size(problem.mode)) {}
 
   [[nodiscard]] int size() const noexcept { return n_; }
   [[nodiscard]] int evaluations() const noexcept { return evaluations_; }
@@ -97,11 +98,11 @@ inline double group_spread(GroupEvaluator& ev, const double* p, double unit) noe
 
 struct MinEnergyData {
   GroupEvaluator* evaluator = nullptr;
-  Box box;                  ///< on p
+  Box box;  ///< on p
   double beta = 0;
-  double unit = 0;          ///< r0
+  double unit = 0;  ///< r0
   double spread = 0;
-  bool have_best = false;   ///< best point seen with max g ≤ β (NLopt's returned x may be worse)
+  bool have_best = false;  ///< best point seen with max g ≤ β (NLopt's returned x may be worse)
   double best_norm2 = std::numeric_limits<double>::infinity();
   double best[3] = {0, 0, 0};  ///< p
 
@@ -152,9 +153,9 @@ inline void min_energy_constraints(unsigned m, double* result, unsigned n, const
 
 struct MaxConvergenceData {
   GroupEvaluator* evaluator = nullptr;
-  Box box;              ///< on p
-  double unit = 0;      ///< E
-  double offset = 0;    ///< t0
+  Box box;            ///< on p
+  double unit = 0;    ///< E
+  double offset = 0;  ///< t0
   double spread = 0;
 };
 
@@ -327,9 +328,9 @@ inline void scan_direction(int n, int points, int j, double* d) noexcept {
   }
 }
 
-/// Smallest r (relative 1e-5: a start, which SLSQP refines) with λmax(r d) ≤ β along the unit direction d, found by doubling
-/// from r_start and bisection (a start heuristic: it assumes the ray stays feasible beyond);
-/// +∞ when no r ≤ r_max is feasible.
+/// Smallest r (relative 1e-5: a start, which SLSQP refines) with λmax(r d) ≤ β along the unit direction d, found by
+/// doubling from r_start and bisection (a start heuristic: it assumes the ray stays feasible beyond); +∞ when no r ≤
+/// r_max is feasible.
 inline double first_feasible_radius(GroupEvaluator& ev, const double* d, double beta, double r_start,
                                     double r_max) noexcept {
   const int n = ev.size();

@@ -17,8 +17,8 @@ struct Decay {
     o.method = method;
     o.hold = 0.01;
     Decay::State x(1, 1);
-    const auto r = nlhinf::sim::simulate(Decay{}, x, o, [] { return Decay::Noise(0.5); },
-                                         [&](double t, const Decay::State& y) { sum += t + y.sum(); });
+    const auto r = nlhinf::sim::simulate(
+        Decay{}, x, o, [] { return Decay::Noise(0.5); }, [&](double t, const Decay::State& y) { sum += t + y.sum(); });
     sum += r.time + double(r.statistics.steps) + double(nlhinf::sim::output_times(1, 0.1).size());
   }
   return sum;
