@@ -241,7 +241,7 @@ class SampledController {
   /// One sample: the command for measurement m, which becomes last(). On a rejected measurement
   /// the previous command is returned again (status: input_rejected only).
   Command<Scalar> update(const Measurement<Scalar>& m) noexcept {
-    const Command<Scalar> c = compute(m, last_);
+    Command<Scalar> c = compute(m, last_);  // not const: returned by (automatic) move
     last_ = c;
     rejections_ = c.status.rejected() ? rejections_ + 1 : 0;
     return c;

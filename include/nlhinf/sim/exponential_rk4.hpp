@@ -70,7 +70,7 @@ struct ExponentialBlock {
       struct Work {
         Array y, p0, p1, p2, p3, t0, t1, t2, t3;
       };
-      Work w;
+      Work w{};  // every entry is written before it is read; zeroed once per step size
       const auto multiply = [](const Array& a, const Array& b, Array& out) noexcept {
         for (int i = 0; i < N; ++i)
           for (int j = 0; j < N; ++j) {
