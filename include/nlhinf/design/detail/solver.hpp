@@ -320,8 +320,9 @@ inline void scan_direction(int n, int points, int j, double* d) noexcept {
     d[0] = std::cos(theta);
     d[1] = std::sin(theta);
   } else {
-    const double theta = (static_cast<double>(j / points) + 0.5) * quarter / points;  // row j / points of the grid
-    const double phi = ((j % points) + 0.5) * quarter / points;
+    const int row = j / points, column = j % points;  // of the points × points grid
+    const double theta = (row + 0.5) * quarter / points;
+    const double phi = (column + 0.5) * quarter / points;
     d[0] = std::cos(theta);
     d[1] = std::sin(theta) * std::cos(phi);
     d[2] = std::sin(theta) * std::sin(phi);
