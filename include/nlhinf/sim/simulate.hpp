@@ -187,6 +187,26 @@ template <bool with_exponential = true, class Loop, class NoiseSource, class Sin
   sink(0.0, static_cast<const State&>(x));
   std::size_t j = 0;  // next output
   double t = 0;
+  Noise n{};
+  bool new_hold = true;
+  // A segment [t, segment_end(k)) starts with a new noise sample when it opens a hold, and with q
+  // re-normalized at every boundary; it ends by moving to the next hold and/or sample (the new
+  // command, before the output at that instant: the hold is right-continuous), then the output.
+  const auto begin_segment = [&](std::int64_t k) {
+    if (new_hold) n = noise();
+    if (t > 0) Loop::normalize_attitude(x);
+    return segment_end(k);
+  };
+  const auto end_segment = [&](std::int64_t& k, double t_end) {
+    t = t_end;
+    new_hold = next_segment(k, t_end);
+    if (new_hold) ++k;
+    take_sample(x);
+    if (j < outputs.size() && std::abs(outputs[j] - t_end) <= tolerance) {
+      sink(outputs[j], static_cast<const State&>(x));
+      ++j;
+    }
+  };
 
   if (fixed_step) {
     const int substeps = options.substeps < 1 ? 1 : options.substeps;
@@ -222,26 +242,22 @@ template <bool with_exponential = true, class Loop, class NoiseSource, class Sin
                     "exponential_rk4 needs a sim::ClosedLoop and simulate<true> (the default)");
       }
     }
-    const auto advance = [&](const State& y, const Noise& n, double h) -> State {
+    const auto advance = [&](const State& y, const Noise& held, double h) -> State {
       if constexpr (layout) {
         if (exponential) {
           const double h0 = etd.step_size();
-          if (std::abs(h - h0) <= 1e-12 * h0) return etd.step(y, n);
+          if (std::abs(h - h0) <= 1e-12 * h0) return etd.step(y, held);
           for (const auto& c : extra)
-            if (std::abs(h - c.h) <= 1e-12 * h0) return etd.step(y, n, c);
+            if (std::abs(h - c.h) <= 1e-12 * h0) return etd.step(y, held, c);
           extra.push_back(etd.coefficients(h));
-          return etd.step(y, n, extra.back());
+          return etd.step(y, held, extra.back());
         }
       }
-      return rk4_step(loop, y, n, h);
+      return rk4_step(loop, y, held, h);
     };
 
-    Noise n{};
-    bool new_hold = true;
     for (std::int64_t k = 0; k < hold_count;) {
-      const double t_end = segment_end(k);
-      if (new_hold) n = noise();
-      if (t > 0) Loop::normalize_attitude(x);
+      const double t_end = begin_segment(k);
       const double h = (t_end - t) / substeps;
       const bool interior_output = j < outputs.size() && outputs[j] < t_end - tolerance;
       if (!exponential && !interior_output && st.steps + substeps <= budget) {
@@ -270,14 +286,7 @@ template <bool with_exponential = true, class Loop, class NoiseSource, class Sin
         }
       }
       ++st.holds;
-      t = t_end;
-      new_hold = next_segment(k, t_end);
-      if (new_hold) ++k;
-      take_sample(x);  // at t_k the output shows the new command (the hold is right-continuous)
-      if (j < outputs.size() && std::abs(outputs[j] - t_end) <= tolerance) {
-        sink(outputs[j], static_cast<const State&>(x));
-        ++j;
-      }
+      end_segment(k, t_end);
     }
     report.time = t;
     return report;
@@ -301,12 +310,8 @@ template <bool with_exponential = true, class Loop, class NoiseSource, class Sin
     return report;
   };
   if (!integrator.setup().ok()) return finish(integrator.setup());
-  Noise n{};
-  bool new_hold = true;
   for (std::int64_t k = 0; k < hold_count;) {
-    const double t_end = segment_end(k);
-    if (new_hold) n = noise();
-    if (t > 0) Loop::normalize_attitude(x);
+    const double t_end = begin_segment(k);
     CvodeReport r = integrator.restart(t, x, n);
     if (!r.ok()) return finish(r);
     for (;;) {
@@ -325,14 +330,7 @@ template <bool with_exponential = true, class Loop, class NoiseSource, class Sin
     }
     integrator.state(x);
     ++report.statistics.holds;
-    t = t_end;
-    new_hold = next_segment(k, t_end);
-    if (new_hold) ++k;
-    take_sample(x);  // at t_k the output shows the new command (the hold is right-continuous)
-    if (j < outputs.size() && std::abs(outputs[j] - t_end) <= tolerance) {
-      sink(outputs[j], static_cast<const State&>(x));
-      ++j;
-    }
+    end_segment(k, t_end);
   }
   CvodeReport done;
   done.time = t;
