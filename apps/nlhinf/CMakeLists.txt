@@ -13,6 +13,11 @@ add_library(nlhinf_cli STATIC
   cli/commands/design.cpp
   cli/commands/linearize.cpp
   cli/commands/run.cpp
+  cli/commands/run_mode_hover.cpp
+  cli/commands/run_mode_hover_velocity_only.cpp
+  cli/commands/run_mode_open_loop.cpp
+  cli/commands/run_mode_velocity_attitude.cpp
+  cli/commands/run_mode_velocity_body_rate.cpp
   cli/commands/sweep.cpp
   cli/csv.cpp
   cli/errors.cpp

@@ -1,48 +1,25 @@
-// `nlhinf run`: resolve the run's settings, pick the law and gust model (compile-time types,
-// chosen here at run time), simulate the closed loop and its open-loop twin, format the CSV.
+// `nlhinf run`: resolve the run's settings, pick the law (run_mode: one translation unit per law,
+// run_mode_*.cpp, where the gust model and the loop type are chosen), simulate the closed loop and
+// its open-loop twin, format the CSV.
 #include "cli/commands/run.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <sstream>
-#include <type_traits>
-#include <utility>
-
-#include <Eigen/Eigenvalues>
-
-#include <nlhinf/core/attitude.hpp>
-#include <nlhinf/gust/held_noise.hpp>
-#include <nlhinf/sim/closed_loop.hpp>
-#include <nlhinf/sim/gust_models.hpp>
-#include <nlhinf/sim/sampled_loop.hpp>
-#include <nlhinf/sim/simulate.hpp>
-#include <nlhinf/version.hpp>
+#include <string>
+#include <vector>
 
 #include "cli/commands/design.hpp"
-#include "cli/csv.hpp"
+#include "cli/commands/run_loop.hpp"
 #include "cli/number_format.hpp"
 
 namespace nlhinf::cli {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kPi = 3.14159265358979323846;
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+using run_detail::Settings;
 
 // ---- settings ---------------------------------------------------------------------------------
-
-/// The run's settings with every default applied (docs/simulation.md, "Scenario keys").
-struct Settings {
-  sim::SimulationOptions options;
-  double sample_time = 0.01;    ///< gust.sample_time
-  std::uint64_t seed = 1;       ///< gust.seed
-  bool substeps_given = false;  ///< else chosen from the closed loop's stiffness (auto_substeps)
-};
 
 /// Default integrator for a gust scenario when simulation.method is not given (docs/simulation.md,
 /// "Integrators": rk4_hold is an order of magnitude faster than CVODE re-initialized per hold).
@@ -79,160 +56,20 @@ Settings resolve(const Scenario& s) {
   return r;
 }
 
-/// rk4_hold's default substeps: k = max(4, ceil(Δt·ρ/0.7)), ρ the spectral radius of the closed
-/// loop's Jacobian at x(0) (central differences). The certified gains make the rate loop fast
-/// (F-16 bounds design: ρ ≈ 1.2e3 /s, so 18 substeps per 0.01 s hold); at least 4 keeps the RK4
-/// error of the Dryden filters themselves (poles up to πV/(3b) ≈ 17.5 /s) near 1e-9. Measured
-/// state error vs CVODE at rtol 1e-10: ≤ 1e-6 relative on σ and on ω (docs/simulation.md).
-template <class Loop>
-int auto_substeps(const Loop& loop, const typename Loop::State& x0, double hold) {
-  using State = typename Loop::State;
-  constexpr int n = Loop::size;
-  const typename Loop::Noise zero = Loop::Noise::Zero();
-  Eigen::MatrixXd jacobian(n, n);
-  for (int i = 0; i < n; ++i) {
-    const double h = 1e-6 * std::max(1.0, std::abs(x0(i)));
-    State plus = x0, minus = x0;
-    plus(i) += h;
-    minus(i) -= h;
-    jacobian.col(i) = (loop.derivative(plus, zero) - loop.derivative(minus, zero)) / (2 * h);
+std::string method_name(sim::Method m) {
+  switch (m) {
+    case sim::Method::adams: return "adams";
+    case sim::Method::bdf: return "bdf";
+    case sim::Method::rk4_hold: return "rk4_hold";
+    case sim::Method::exponential_rk4: return "exponential_rk4";
   }
-  constexpr int minimum = 4;
-  if (!jacobian.allFinite()) return minimum;
-  const Eigen::EigenSolver<Eigen::MatrixXd> eigen(jacobian, false);
-  if (eigen.info() != Eigen::Success) return minimum;
-  const double radius = eigen.eigenvalues().cwiseAbs().maxCoeff();
-  const double k = std::ceil(hold * radius / 0.7);
-  return k < minimum ? minimum : k > 100000 ? 100000 : static_cast<int>(k);
+  return "?";
 }
 
-// ---- the CSV --------------------------------------------------------------------------------
+}  // namespace
 
-class RunCsv {
- public:
-  explicit RunCsv(std::size_t rows) { out_.reserve(rows * 640 + 2048); }
+namespace run_detail {
 
-  void comment(const std::string& text) {
-    out_ += "# ";
-    for (const char c : text) out_ += c == '\n' || c == '\r' ? ' ' : c;
-    out_ += '\n';
-  }
-  void header() {
-    const std::vector<std::string>& columns = run_columns();
-    for (std::size_t i = 0; i < columns.size(); ++i) {
-      if (i != 0) out_ += ',';
-      out_ += columns[i];
-    }
-    out_ += '\n';
-  }
-  void row(double t, const sim::LoopSample<double>& s, const Trim<double>& trim, bool lyapunov, bool gust) {
-    append_number(out_, t);
-    vector(s.sigma);
-    vector(s.omega);
-    vector(trim.velocity + s.sigma);
-    vector(trim.body_rate + s.omega);
-    vector(s.attitude);
-    vector(s.control);
-    vector(s.disturbance);
-    if (gust) {
-      vector(s.gust);
-    } else {
-      out_ += ",,,,,,";
-    }
-    out_ += ',';
-    append_number(out_, s.h1);
-    out_ += ',';
-    if (lyapunov) append_number(out_, s.lyapunov);
-    out_ += '\n';
-    ++rows_;
-  }
-  [[nodiscard]] std::size_t rows() const noexcept { return rows_; }
-  [[nodiscard]] std::string take() { return std::move(out_); }
-
- private:
-  template <class V>
-  void vector(const V& v) {
-    for (Eigen::Index i = 0; i < v.size(); ++i) {
-      out_ += ',';
-      append_number(out_, v(i));
-    }
-  }
-  std::string out_;
-  std::size_t rows_ = 0;
-};
-
-// ---- one integration ------------------------------------------------------------------------
-
-struct Outcome {
-  sim::SimulationReport report;
-  RunMetrics metrics;
-  RunStatistics statistics;
-  double csv_seconds = 0;                    ///< of which formatting CSV rows
-  std::optional<sim::SampleCounts> samples;  ///< a sampled loop's counts at T
-};
-
-/// True for sim::SampledLoop.
-template <class Loop, class = void>
-struct is_sampled : std::false_type {};
-template <class Loop>
-struct is_sampled<Loop, std::void_t<decltype(Loop::is_sampled)>> : std::bool_constant<Loop::is_sampled> {};
-
-/// Integrates `loop` from x0, writing every output to `csv` when given, and computes its metrics.
-template <class Loop, class NoiseSource>
-Outcome integrate(const Loop& loop, const typename Loop::State& x0, const sim::SimulationOptions& options,
-                  NoiseSource&& noise, RunCsv* csv) {
-  using State = typename Loop::State;
-  Outcome out;
-  RunMetrics& m = out.metrics;
-  const auto start = Clock::now();
-  State x = x0;
-  const auto sink = [&](double t, const State& y) {
-    if (csv == nullptr) {  // metrics only (sweeps, the twin): h1 without the rest of a sample
-      const sim::PerformanceSample<double> p = loop.performance(y);
-      m.peak_h1 = std::max(m.peak_h1, p.h1);
-      m.peak_h1_bar = std::max(m.peak_h1_bar, p.h1_bar);
-      if constexpr (Loop::attitude_size > 0)
-        m.max_quaternion_drift = std::max(m.max_quaternion_drift, std::abs(Loop::attitude(y).norm() - 1));
-      return;
-    }
-    const sim::LoopSample<double> s = loop.sample(y);
-    m.peak_h1 = std::max(m.peak_h1, s.h1);
-    m.peak_h1_bar = std::max(m.peak_h1_bar, s.h1_bar);
-    if constexpr (Loop::attitude_size > 0)
-      m.max_quaternion_drift = std::max(m.max_quaternion_drift, std::abs(s.attitude.norm() - 1));
-    {
-      const auto row_start = Clock::now();
-      csv->row(t, s, loop.trim(), Loop::LawType::has_lyapunov, Loop::GustType::has_gust_velocities);
-      out.csv_seconds += seconds_since(row_start);
-    }
-  };
-  out.report = sim::simulate(loop, x, options, noise, sink);
-  out.statistics.wall_seconds = seconds_since(start);
-  const sim::SimulationStatistics& st = out.report.statistics;
-  out.statistics.steps = st.steps;
-  out.statistics.rhs_evaluations = st.rhs_evaluations;
-  out.statistics.jacobian_rhs_evaluations = st.jacobian_rhs_evaluations;
-  out.statistics.holds = st.holds;
-  out.statistics.restarts = st.restarts;
-  if constexpr (is_sampled<Loop>::value) out.samples = Loop::counts(x);  // also when the run failed
-  if (!out.report.ok()) return out;
-
-  const sim::LoopSample<double> end = loop.sample(x);
-  const double duration = options.duration;
-  const double duration_bar = duration / loop.normalization().time();
-  m.rms_h1 = std::sqrt(std::max(0.0, end.integrals(0)) / duration);
-  m.rms_h1_bar = std::sqrt(std::max(0.0, end.integrals(1)) / duration_bar);
-  m.z_energy = end.integrals(2);
-  m.d_energy = end.integrals(3);
-  m.l2_gain = m.d_energy > 0 ? std::sqrt(std::max(0.0, m.z_energy) / m.d_energy) : kNaN;
-  m.final_sigma = end.sigma.norm();
-  m.final_omega = end.omega.norm();
-  m.final_attitude_deg = Loop::attitude_size > 0 ? geodesic_distance(end.attitude) * 180 / kPi : kNaN;
-  m.final_lyapunov = end.lyapunov;
-  return out;
-}
-
-/// Error(numerical_failure) naming the time reached.
 [[noreturn]] void integrator_failed(const Scenario& s, const sim::SimulationReport& r, double duration,
                                     const char* which) {
   std::string text = s.where("simulation").str() +
@@ -244,20 +81,6 @@ Outcome integrate(const Loop& loop, const typename Loop::State& x0, const sim::S
     text += "; raise simulation.max_steps (" + std::to_string(s.simulation.max_steps.value_or(10000000)) + ")";
   throw Error(ExitCode::numerical_failure, text);
 }
-
-// ---- laws and gust models -------------------------------------------------------------------
-
-/// Everything the runs share.
-struct Context {
-  const Scenario& scenario;
-  const std::vector<std::string>& overrides;
-  Settings settings;
-  Quaternion<double> q0 = identity_quaternion<double>();
-  std::string gains_text;  ///< "# gains: ..." metadata
-  bool twin = false;       ///< simulate the open-loop twin
-  bool csv = true;         ///< format the time-series CSV (sweeps only need the metrics)
-  RunResult& result;
-};
 
 /// "sampled at f Hz (zero-order hold), limits ..." for the CSV metadata and the summary.
 std::string sampled_text(const Scenario& s) {
@@ -274,18 +97,8 @@ std::string sampled_text(const Scenario& s) {
   return text;
 }
 
-std::string method_name(sim::Method m) {
-  switch (m) {
-    case sim::Method::adams: return "adams";
-    case sim::Method::bdf: return "bdf";
-    case sim::Method::rk4_hold: return "rk4_hold";
-    case sim::Method::exponential_rk4: return "exponential_rk4";
-  }
-  return "?";
-}
-
 /// `sample_period` > 0: a sampled-data controller cuts the holds at its samples (sim::simulate).
-std::string integrator_text(const sim::SimulationOptions& o, bool substeps_given, double sample_period = 0) {
+std::string integrator_text(const sim::SimulationOptions& o, bool substeps_given, double sample_period) {
   std::string text = method_name(o.method);
   const std::string per_hold = sample_period > 0
                                    ? " per segment (" + format_number(o.hold > 0 ? o.hold : o.output_step) +
@@ -308,193 +121,11 @@ std::string integrator_text(const sim::SimulationOptions& o, bool substeps_given
   return text;
 }
 
-/// Runs the loop (and its twin), formats the CSV into the context's result.
-template <class Loop, class MakeNoise>
-void run_loop(Context& c, const Loop& loop, MakeNoise make_noise) {
-  const Scenario& s = c.scenario;
-  RunResult& result = c.result;
-  sim::SimulationOptions options = c.settings.options;
-  const typename Loop::State x0 = loop.initial_state(s.initial.velocity_error, s.initial.rate_error, c.q0);
-  if (options.method == sim::Method::rk4_hold && !c.settings.substeps_given)
-    options.substeps = auto_substeps(loop, x0, options.hold > 0 ? options.hold : options.output_step);
-  double sample_period = 0;
-  if constexpr (is_sampled<Loop>::value) sample_period = 1 / loop.sample_rate();
-  result.integrator = integrator_text(options, c.settings.substeps_given, sample_period);
-  result.duration = options.duration;
+}  // namespace run_detail
 
-  const std::vector<double> times = sim::output_times(options.duration, options.output_step);
-  RunCsv csv(c.csv ? times.size() + 1 : 0);
-  csv.comment("nlhinf " NLHINF_VERSION_STRING);
-  csv.comment("scenario: " + s.path);
-  for (const std::string& o : c.overrides) csv.comment("set: " + o);
-  csv.comment("mode: " + std::string(name_of(s.controller.mode)) + c.gains_text);
-  csv.comment("disturbance: " + result.disturbance);
-  csv.comment("integrator: " + result.integrator);
-  csv.comment("duration: " + format_number(options.duration) +
-              " s, output_step: " + format_number(options.output_step) + " s, units: " + std::string(name_of(s.units)));
-  if (s.controller.sample_rate) csv.comment("controller: " + result.controller);
-  csv.header();
+using namespace run_detail;
 
-  // The twin sees the same gusts: the closed loop's noise samples are recorded (up to 2^22 holds,
-  // 128 MiB for Dryden) and replayed, instead of drawn again; beyond, the twin draws its own copy
-  // of the same stream. One callable for both runs, so simulate() is instantiated once per loop.
-  using Noise = typename Loop::Noise;
-  constexpr std::size_t kTapeLimit = std::size_t(1) << 22;
-  std::vector<Noise> tape;
-  bool taped = c.twin, replaying = false;
-  std::size_t next = 0;
-  auto source = make_noise();
-  auto fresh = make_noise();
-  const auto noise = [&]() -> Noise {
-    if (replaying) return taped && next < tape.size() ? tape[next++] : fresh();
-    const Noise n = source();
-    if (taped) {
-      if (tape.size() < kTapeLimit) {
-        tape.push_back(n);
-      } else {
-        taped = false;
-        std::vector<Noise>().swap(tape);
-      }
-    }
-    return n;
-  };
-  Outcome closed = integrate(loop, x0, options, noise, c.csv ? &csv : nullptr);
-  if (closed.samples) {
-    SampledRunStatistics st;
-    st.sample_rate = *s.controller.sample_rate;
-    st.samples = static_cast<long>(closed.samples->samples);
-    st.saturated = static_cast<long>(closed.samples->saturated);
-    st.rejected = static_cast<long>(closed.samples->rejected);
-    result.sampled = st;
-  }
-  if (!closed.report.ok()) integrator_failed(s, closed.report, options.duration, "");
-  result.metrics = closed.metrics;
-  result.statistics = closed.statistics;
-  result.rows = csv.rows();
-  result.csv = csv.take();
-  result.csv_seconds = closed.csv_seconds;
-
-  if (c.twin) {
-    const Loop open = loop.uncontrolled();
-    // The twin's substeps from its own stiffness: without the controller it is not stiff (F-16:
-    // 4 substeps instead of 18), and its only use is the integral metrics.
-    sim::SimulationOptions twin_options = options;
-    if (options.method == sim::Method::rk4_hold && !c.settings.substeps_given)
-      twin_options.substeps = auto_substeps(open, x0, options.hold > 0 ? options.hold : options.output_step);
-    result.twin_integrator = integrator_text(twin_options, c.settings.substeps_given, sample_period);
-    replaying = true;
-    Outcome twin = integrate(open, x0, twin_options, noise, nullptr);
-    if (!twin.report.ok()) integrator_failed(s, twin.report, options.duration, " in the open-loop twin (u = 0)");
-    result.open_loop = twin.metrics;
-    result.open_loop_statistics = twin.statistics;
-  }
-}
-
-/// True for the mode laws (they have a Mode a SampledController can take), not OpenLoopLaw.
-template <class Law, class = void>
-struct has_mode : std::false_type {};
-template <class Law>
-struct has_mode<Law, std::void_t<typename Law::Mode>> : std::true_type {};
-
-/// Runs the continuous loop, or (controller.sample_rate) the same loop with the sampled-data
-/// controller of its mode in place of the continuous law.
-template <class Law, class Gust, class MakeNoise>
-void run_controlled(Context& c, const sim::ClosedLoop<Law, Gust>& loop, MakeNoise make_noise) {
-  const ControllerSpec& spec = c.scenario.controller;
-  if constexpr (has_mode<Law>::value) {
-    if (spec.sample_rate) {
-      SaturationLimits<double> limits;
-      limits.force = spec.force_limit;
-      limits.moment = spec.moment_limit;
-      const auto controller = SampledController<typename Law::Mode>::create(loop.law().mode(), limits);
-      if (!controller.ok())
-        throw Error(ExitCode::failure, std::string("internal error: the sampled controller refused the limits: ") +
-                                           describe(controller.status));
-      c.result.controller = sampled_text(c.scenario);
-      run_loop(c, sim::SampledLoop<Law, Gust>(loop, controller.value, *spec.sample_rate), make_noise);
-      return;
-    }
-  }
-  c.result.controller = "continuous law";
-  run_loop(c, loop, make_noise);
-}
-
-/// Picks the gust model for the law.
-template <class Law>
-void run_law(Context& c, const Law& law, const Law& normalized_law) {
-  const Scenario& s = c.scenario;
-  const MassPropertiesd& body = s.vehicle.body;
-  const Trim<double>& trim = s.trim.trim;
-  const Normalizationd& n = s.normalization;
-  const std::uint64_t seed = c.settings.seed;
-  const double dt = c.settings.sample_time;
-  const std::string length_unit = s.units == Units::si ? "m" : "ft";
-  const std::string speed_unit = length_unit + "/s";
-  switch (s.gust.model) {
-    case GustModel::none: {
-      c.result.disturbance = "none (d = 0)";
-      const sim::ClosedLoop<Law, sim::NoGust<double>> loop(body, trim, law, normalized_law, n, {});
-      run_controlled(c, loop, [] { return [] { return sim::NoGust<double>::Noise(); }; });
-      return;
-    }
-    case GustModel::dryden: {
-      if constexpr (std::is_same_v<Law, sim::HoverLaw<double>> ||
-                    std::is_same_v<Law, sim::HoverVelocityOnlyLaw<double>>) {
-        break;  // unreachable (not instantiated): the loader refuses Dryden at hover (ERRATA 13)
-      } else {
-        const double length = *s.gust.scale_length;
-        const bool given = s.gust.intensity.has_value();
-        const double sigma_w =
-            given ? *s.gust.intensity
-                  : thunderstorm_intensity(length, s.units == Units::si ? UnitSystem::si : UnitSystem::imperial);
-        const DrydenParametersd p{trim.velocity.norm(), length, sigma_w, s.vehicle.span.value_or(0.0)};
-        const auto filter = DrydenFilterd::create(p, dt);
-        if (!filter.ok())
-          throw ScenarioError(
-              {Diagnostic{s.where("gust.model"), "gust.model",
-                          std::string("the Dryden filters refuse these inputs: ") + describe(filter.status)}});
-        c.result.disturbance =
-            "dryden (Eq. 56 of the Eq. 54 gust velocities), L_w = " + format_number(length) + " " + length_unit +
-            ", sigma_w = " + format_number(sigma_w) + " " + speed_unit + (given ? " (gust.intensity)" : " (Eq. 55)") +
-            ", V_t = |Sigma0| = " + format_number(p.speed) + " " + speed_unit + ", b = " + format_number(p.span) + " " +
-            length_unit + ", noise held " + format_number(dt) + " s, seed " + std::to_string(seed);
-        const sim::DrydenGust<double> gust(filter.value);
-        const sim::ClosedLoop<Law, sim::DrydenGust<double>> loop(body, trim, law, normalized_law, n, gust);
-        run_controlled(c, loop, [&] {
-          return [source = HeldNoiseSource<DrydenFilterd>(seed, 0, filter.value)]() mutable { return source.next(); };
-        });
-        return;
-      }
-    }
-    case GustModel::gauss_markov: {
-      GaussMarkovParametersd p;
-      p.intensity.head<3>() = s.gust.force_intensity;
-      p.intensity.tail<3>() = s.gust.moment_intensity;
-      p.correlation_time.setConstant(*s.gust.correlation_time);
-      const auto filter = GaussMarkovFilterd::create(p, dt);
-      if (!filter.ok())
-        throw ScenarioError(
-            {Diagnostic{s.where("gust.model"), "gust.model",
-                        std::string("the Gauss-Markov filters refuse these inputs: ") + describe(filter.status)}});
-      const std::string force = s.units == Units::si ? "N" : "lbf";
-      const std::string moment = s.units == Units::si ? "N*m" : "ft*lbf";
-      c.result.disturbance = "gauss_markov (body-axis force and moment), rms force [" + format_number(p.intensity(0)) +
-                             ", " + format_number(p.intensity(1)) + ", " + format_number(p.intensity(2)) + "] " +
-                             force + ", rms moment [" + format_number(p.intensity(3)) + ", " +
-                             format_number(p.intensity(4)) + ", " + format_number(p.intensity(5)) + "] " + moment +
-                             ", correlation time " + format_number(p.correlation_time(0)) + " s, noise held " +
-                             format_number(dt) + " s, seed " + std::to_string(seed);
-      const sim::GaussMarkovGust<double> gust(filter.value);
-      const sim::ClosedLoop<Law, sim::GaussMarkovGust<double>> loop(body, trim, law, normalized_law, n, gust);
-      run_controlled(c, loop, [&] {
-        return
-            [source = HeldNoiseSource<GaussMarkovFilterd>(seed, 0, filter.value)]() mutable { return source.next(); };
-      });
-      return;
-    }
-  }
-  throw Error(ExitCode::failure, "internal error: unhandled gust model");
-}
+namespace {
 
 template <class T>
 const T& checked(const Result<T>& r) {
@@ -562,7 +193,7 @@ RunResult compute_run(const Scenario& s, const std::vector<std::string>& overrid
 
   if (mode == Mode::open_loop) {
     c.gains_text = " (u = 0)";
-    run_law(c, sim::OpenLoopLaw<double>(body, w), sim::OpenLoopLaw<double>(body_bar, w));
+    run_mode(c, sim::OpenLoopLaw<double>(body, w), sim::OpenLoopLaw<double>(body_bar, w));
   } else {
     // Exactly the gains `nlhinf design` prints (a sweep computes each design once and passes it).
     const DesignRow row = request.design != nullptr ? *request.design : compute_design(s);
@@ -577,20 +208,20 @@ RunResult compute_run(const Scenario& s, const std::vector<std::string>& overrid
                                    row.c_omega_eps_bar.value_or(0)};
     switch (mode) {
       case Mode::velocity_body_rate:
-        run_law(c, sim::VelocityBodyRateLaw<double>(checked(VelocityBodyRateModed::create(body, trim, w, phys))),
-                sim::VelocityBodyRateLaw<double>(checked(VelocityBodyRateModed::create(body_bar, trim_bar, w, bar))));
+        run_mode(c, sim::VelocityBodyRateLaw<double>(checked(VelocityBodyRateModed::create(body, trim, w, phys))),
+                 sim::VelocityBodyRateLaw<double>(checked(VelocityBodyRateModed::create(body_bar, trim_bar, w, bar))));
         break;
       case Mode::velocity_attitude:
-        run_law(c, sim::VelocityAttitudeLaw<double>(checked(VelocityAttitudeModed::create(body, trim, w, phys))),
-                sim::VelocityAttitudeLaw<double>(checked(VelocityAttitudeModed::create(body_bar, trim_bar, w, bar))));
+        run_mode(c, sim::VelocityAttitudeLaw<double>(checked(VelocityAttitudeModed::create(body, trim, w, phys))),
+                 sim::VelocityAttitudeLaw<double>(checked(VelocityAttitudeModed::create(body_bar, trim_bar, w, bar))));
         break;
       case Mode::hover:
-        run_law(c, sim::HoverLaw<double>(checked(HoverModed::create(body, w, phys))),
-                sim::HoverLaw<double>(checked(HoverModed::create(body_bar, w, bar))));
+        run_mode(c, sim::HoverLaw<double>(checked(HoverModed::create(body, w, phys))),
+                 sim::HoverLaw<double>(checked(HoverModed::create(body_bar, w, bar))));
         break;
       case Mode::hover_velocity_only:
-        run_law(c, sim::HoverVelocityOnlyLaw<double>(checked(HoverVelocityLoopd::create(body, w, phys))),
-                sim::HoverVelocityOnlyLaw<double>(checked(HoverVelocityLoopd::create(body_bar, w, bar))));
+        run_mode(c, sim::HoverVelocityOnlyLaw<double>(checked(HoverVelocityLoopd::create(body, w, phys))),
+                 sim::HoverVelocityOnlyLaw<double>(checked(HoverVelocityLoopd::create(body_bar, w, bar))));
         break;
       case Mode::open_loop: break;
     }
