@@ -57,18 +57,23 @@ void report(benchmark::State& state, const cli::RunResult& r) {
   state.counters["csv_MB"] = double(r.csv.size()) / 1e6;
 }
 
-/// `nlhinf run f16_gust_L1750.toml` in memory: the closed loop with its CSV rows, and the
-/// open-loop twin (the default gust integrator: rk4_hold, 18 substeps per 0.01 s hold).
+/// `nlhinf run f16_gust_L1750.toml --jobs N` in memory: the closed loop with its CSV rows, and
+/// the open-loop twin, with the default gust integrator; N = state.range(0) threads (2: the twin
+/// and half the CSV formatting on the second, what `nlhinf run` does on a 2-core machine). Wall
+/// time (UseRealTime): the CPU time of the benchmark's thread would leave the second one out.
 void BM_F16DrydenRun60s(benchmark::State& state) {
   const cli::Scenario s = scenario();
+  cli::RunRequest request;
+  request.jobs = static_cast<unsigned>(state.range(0));
   cli::RunResult r;
   for (auto _ : state) {
-    r = cli::compute_run(s);
+    r = cli::compute_run(s, {}, request);
     benchmark::DoNotOptimize(r.csv.data());
   }
+  state.SetLabel(r.integrator.substr(0, r.integrator.find(" (")));
   report(state, r);
 }
-BENCHMARK(BM_F16DrydenRun60s)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_F16DrydenRun60s)->ArgName("jobs")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 /// The same without the open-loop twin: the closed loop and its CSV only.
 void BM_F16DrydenRun60sWithoutTwin(benchmark::State& state) {
@@ -121,6 +126,10 @@ void BM_F16DrydenRk4Hold(benchmark::State& state) { fixed_step_run(state, sim::M
 BENCHMARK(BM_F16DrydenRk4Hold)->Arg(4)->Arg(8)->Arg(18)->Unit(benchmark::kMillisecond);
 void BM_F16DrydenExponentialRk4(benchmark::State& state) { fixed_step_run(state, sim::Method::exponential_rk4); }
 BENCHMARK(BM_F16DrydenExponentialRk4)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+void BM_F16DrydenExponentialRk4Gust(benchmark::State& state) {
+  fixed_step_run(state, sim::Method::exponential_rk4_gust);
+}
+BENCHMARK(BM_F16DrydenExponentialRk4Gust)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 /// `nlhinf run f16_gust_L1750.toml --set simulation.method="exponential_rk4"` in memory (closed
 /// loop + CSV + twin, one ETDRK4 step per hold): the 20-ms budget at σ 1.7e-6, ω 5e-4 accuracy.

@@ -93,6 +93,12 @@ int run(int argc, char** argv) {
       "Simulate the closed loop: the time-series CSV (t, states, controls, disturbances, gusts, h1, E); "
       "a summary of metrics and integrator statistics on stderr");
   add_common_options(*run_command, options, true);
+  unsigned run_jobs = 0;
+  run_command
+      ->add_option("-j,--jobs", run_jobs,
+                   "Threads (default 0 = 2 on a machine with two cores or more): the open-loop twin and half the "
+                   "CSV formatting on the second; the output does not depend on it")
+      ->type_name("N");
   CLI::App* sweep = app.add_subcommand(
       "sweep",
       "Run every combination of [sweep] values x seeds x designs: one CSV row of metrics per point "
@@ -124,7 +130,7 @@ int run(int argc, char** argv) {
   } else if (design->parsed()) {
     nlhinf::cli::run_design(options, std::cerr);
   } else if (run_command->parsed()) {
-    nlhinf::cli::run_run(options, std::cerr);
+    nlhinf::cli::run_run(options, run_jobs, std::cerr);
   } else if (sweep->parsed()) {
     nlhinf::cli::run_sweep(options, jobs, shard, std::cerr);
   } else if (linearize->parsed()) {

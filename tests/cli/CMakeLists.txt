@@ -154,10 +154,10 @@ nlhinf_cli_test("run f16_gust_L1750 (0.2 s): metadata, the run CSV header of CON
   STDOUT "^# nlhinf ${PROJECT_VERSION}\n# scenario: [^\n]*f16_gust_L1750.toml\n# set: simulation.duration=0.2\n"
          "\n# mode: velocity_body_rate, design: bounds[^\n]*c_sigma_bar = 0\\.8981[^\n]*\\(certified\\)\n"
          "\n# disturbance: dryden[^\n]*L_w = 1750 ft, sigma_w = 21 ft/s \\(Eq\\. 55\\)[^\n]*seed 1\n"
-         "\n# integrator: rk4_hold, 18 substeps per 0\\.01 s hold" "\n${_run_header}\n0,0,0,0,0,0,0,500,20,2,0\\.1,0\\.1,0\\.1,1,0,0,0,"
+         "\n# integrator: exponential_rk4_gust, 2 steps per 0\\.01 s hold" "\n${_run_header}\n0,0,0,0,0,0,0,500,20,2,0\\.1,0\\.1,0\\.1,1,0,0,0,"
          "\n0\\.2,[^\n]+\n$"
   STDERR "^run: 0\\.2 s, 21 output rows\n" "rms h1 = [0-9]" "L2 gain \\(normalized[^\n]*= [0-9.]+; open loop \\(u = 0, same gusts\\) = [0-9]"
-         "integrator statistics: [0-9]+ steps, [0-9]+ right-hand sides, 20 holds \\(72 right-hand sides per hold\\)" "wall time: "
+         "integrator statistics: 40 steps, 360 right-hand sides, 20 holds \\(18 right-hand sides per hold\\)" "wall time: "
   CSV_ROWS 21
   CSV "t=^0$" "u=^0$" "U=^500$" "P=^0\\.1$" "eta=^1$" "eps1=^0$" "fx=^0$" "dx=^0$" "gu=^0$" "gr=^0$" "h1=^0$" "E=^0$")
 nlhinf_cli_test("run -o writes the same bytes as stdout, and the same seed gives a byte-identical CSV"

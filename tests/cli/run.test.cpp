@@ -70,7 +70,7 @@ TEST_CASE("run: the CSV has the 37 columns of CONTRACT.md, one row per output ti
   REQUIRE(r.open_loop);
   CHECK(r.open_loop->l2_gain > 2 * r.metrics.l2_gain);  // the controller attenuates (Figs. 4, 5)
   CHECK(r.statistics.holds == 50);
-  CHECK(r.statistics.rhs_evaluations == 50 * 18 * 4);  // the default: 18 RK4 substeps per hold
+  CHECK(r.statistics.rhs_evaluations == 50 * 2 * 9);  // the default: 2 exponential_rk4_gust steps of 4 + 5 per hold
 }
 
 TEST_CASE("run: the same scenario and seed give the same CSV bytes, and the wall time is not in the CSV") {
@@ -82,9 +82,20 @@ TEST_CASE("run: the same scenario and seed give the same CSV bytes, and the wall
   CHECK(c.csv != a.csv);
 }
 
-TEST_CASE("run: defaults are rk4_hold with a gust and CVODE Adams without, output_step 0.01 s, seed 1") {
+TEST_CASE(
+    "run: defaults are exponential_rk4_gust with a gust (its twin rk4_hold) and CVODE Adams without, output_step "
+    "0.01 s, seed 1") {
   const RunResult gust = compute_run(gust_scenario());
-  CHECK(gust.integrator.rfind("rk4_hold, 18 substeps per 0.01 s hold", 0) == 0);
+  CHECK(gust.integrator.rfind("exponential_rk4_gust, 2 steps per 0.01 s hold", 0) == 0);
+  CHECK(gust.twin_integrator.rfind("rk4_hold, 4 substeps per 0.01 s hold", 0) == 0);
+  // Where exponential_rk4_gust does not apply, rk4_hold with its stiffness-chosen substeps: a
+  // sampled-data controller, and a start away from the trim (its accuracy falls with the distance).
+  const RunResult sampled = compute_run(gust_scenario({{"controller.sample_rate", "1000"}}));
+  CHECK(sampled.integrator.rfind("rk4_hold, ", 0) == 0);
+  const RunResult away = compute_run(gust_scenario({{"initial.rate_error", "[0.001, 0.0, 0.0]"}}));
+  CHECK(away.integrator.rfind("rk4_hold, 18 substeps", 0) == 0);
+  const RunResult given = compute_run(gust_scenario({{"simulation.method", "\"exponential_rk4_gust\""}}));
+  CHECK(given.twin_integrator.rfind("exponential_rk4_gust, 2 steps", 0) == 0);  // asked for: the twin too
   CHECK(gust.disturbance.find("seed 1") != std::string::npos);
   const RunResult calm = compute_run(gust_scenario({{"gust.model", "\"none\""}}));
   CHECK(calm.integrator.rfind("adams (CVODE), rtol = 1e-08, atol = 1e-10", 0) == 0);
@@ -103,4 +114,33 @@ TEST_CASE("run: a failing integrator is Error(numerical_failure) naming the time
     CHECK(e.code() == ExitCode::numerical_failure);
     CHECK_THAT(e.what(), Catch::Contains("the integrator failed at t = "));
   }
+}
+
+TEST_CASE(
+    "run: two threads (the twin on the second, the CSV rows formatted in two halves) give the bytes and metrics of "
+    "one") {
+  const auto same = [](const Scenario& s, const char* what) {
+    INFO(what);
+    RunRequest one, two;
+    one.jobs = 1;
+    two.jobs = 2;
+    const RunResult a = compute_run(s, {}, one), b = compute_run(s, {}, two);
+    CHECK(a.csv == b.csv);
+    CHECK(a.rows == b.rows);
+    REQUIRE(a.open_loop);
+    REQUIRE(b.open_loop);
+    // Bitwise: the same operations on the same noise, whichever thread runs them.
+    CHECK(a.metrics.rms_h1 == b.metrics.rms_h1);
+    CHECK(a.metrics.l2_gain == b.metrics.l2_gain);
+    CHECK(a.open_loop->rms_h1 == b.open_loop->rms_h1);
+    CHECK(a.open_loop->l2_gain == b.open_loop->l2_gain);
+    CHECK(a.open_loop->peak_h1 == b.open_loop->peak_h1);
+  };
+  same(gust_scenario(), "Dryden, rk4_hold, 51 rows");
+  same(gust_scenario({{"simulation.duration", "0.37"}}), "an odd number of rows (38)");
+  same(gust_scenario({{"simulation.method", "\"exponential_rk4_gust\""}, {"simulation.substeps", "2"}}),
+       "exponential_rk4_gust");
+  same(load_scenario(kScenarios + "lynx_hover_gauss_markov.toml", {{"simulation.duration", "0.5"}}),
+       "hover, Gauss-Markov");
+  same(gust_scenario({{"controller.sample_rate", "1000"}}), "the sampled-data controller at 1 kHz");
 }

@@ -3,7 +3,9 @@
 // limits its accuracy over the 60-s Dryden run (the gust-by-gust terms of Eq. 56).
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "nlhinf/sim/exponential_rk4.hpp"
@@ -243,4 +245,134 @@ TEST_CASE(
   CHECK(sigma1 < sigma0 / 2);   // measured 4.6e-7 vs 1.7e-6
   CHECK(omega2 < 1e-8);         // measured 6.8e-10: exact but for the vehicle's own nonlinearity
   CHECK(sigma2 < 1e-8);
+}
+
+namespace {
+/// A vehicle forced only by its gust: v' = −50 v + g², g' = −g + n (ClosedLoop's layout, no
+/// quadrature). N's vehicle row, g², does not depend on v, so exponential_rk4_gust integrates it
+/// by its quadrature alone; closed form with n held, c = g(0) − n:
+///   v(t) = v0 e^{−50t} + n²(1 − e^{−50t})/50 + 2nc (e^{−t} − e^{−50t})/49 + c² (e^{−2t} − e^{−50t})/48.
+struct GustForced {
+  using Scalar = double;
+  using State = Eigen::Matrix<double, 2, 1>;
+  using Noise = Eigen::Matrix<double, 1, 1>;
+  static constexpr int size = 2;
+  static constexpr int gust_index = 1;
+  static constexpr int gust_size = 1;
+  [[nodiscard]] State derivative(const State& x, const Noise& n) const noexcept {
+    return State(-50 * x(0) + x(1) * x(1), -x(1) + n(0));
+  }
+  [[nodiscard]] State initial_state(const V3&, const V3&, const Quaternion<double>&) const noexcept {
+    return State::Zero();
+  }
+  static double exact(double v0, double g0, double n, double t) {
+    const double c = g0 - n, e50 = std::exp(-50 * t);
+    return v0 * e50 + n * n * (1 - e50) / 50 + 2 * n * c * (std::exp(-t) - e50) / 49 +
+           c * c * (std::exp(-2 * t) - e50) / 48;
+  }
+};
+}  // namespace
+
+TEST_CASE("phi_functions: phi_0 to phi_5 of a scalar block, and of half of it, match their closed forms") {
+  // φ0 = e^z, φ_{k+1}(z) = (φ_k(z) − 1/k!)/z: exact arithmetic in the closed form for |z| ≥ 1,
+  // the series below (the closed form cancels there).
+  const auto phi = [](int k, double x) {
+    double fact = 1;
+    for (int i = 1; i <= k; ++i) fact *= i;
+    if (std::abs(x) < 1) {
+      double term = 1 / fact, sum = 0;
+      for (int j = 0; j < 40; ++j) {
+        sum += term;
+        term *= x / (j + k + 1);
+      }
+      return sum;
+    }
+    double p = std::exp(x), f = 1;
+    for (int i = 0; i < k; ++i) {
+      p = (p - 1 / f) / x;
+      f *= i + 1;
+    }
+    return p;
+  };
+  for (const double z : {-12.0, -3.0, -0.01, 0.7, 2.5}) {
+    Matrix<double, 1, 1> m;
+    m << z;
+    std::array<Matrix<double, 1, 1>, 6> full{}, half{};
+    REQUIRE(sim::phi_functions<5>(m, full, half));
+    for (int k = 0; k <= 5; ++k) {
+      INFO("z = " << z << ", k = " << k);
+      // 1e-12 (~5e3 ulps): the reference's own recursion divides differences of O(1/k!) terms by
+      // z five times; the scaling and squaring is accurate to ~1e-15 (ExponentialBlock's test).
+      CHECK(full[k](0, 0) == Approx(phi(k, z)).epsilon(1e-12));
+      CHECK(half[k](0, 0) == Approx(phi(k, z / 2)).epsilon(1e-12));
+    }
+  }
+  Matrix<double, 1, 1> bad;
+  bad << std::numeric_limits<double>::quiet_NaN();
+  std::array<Matrix<double, 1, 1>, 6> full{}, half{};
+  CHECK_FALSE(sim::phi_functions<5>(bad, full, half));
+}
+
+TEST_CASE(
+    "exponential_rk4_gust: a vehicle forced only by its gust state is integrated to the closed form, where "
+    "exponential_rk4 is not") {
+  const double h = 0.05, n = 0.8, g0 = -0.6, v0 = 0.3;
+  const auto plain = sim::ExponentialRk4<GustForced>::create(GustForced{}, h);
+  const auto gust = sim::ExponentialRk4<GustForced>::create(GustForced{}, h, true);
+  REQUIRE(plain.ok());
+  REQUIRE(gust.ok());
+  CHECK(gust.value.rhs_per_step() == 4 + sim::ExponentialRk4<GustForced>::gust_nodes);
+  CHECK(plain.value.rhs_per_step() == 4);
+  GustForced::State xp(v0, g0), xg(v0, g0);
+  double error_plain = 0, error_gust = 0;
+  for (int k = 1; k <= 40; ++k) {  // 2 s, the noise held throughout
+    xp = plain.value.step(xp, GustForced::Noise(n));
+    xg = gust.value.step(xg, GustForced::Noise(n));
+    const double exact = GustForced::exact(v0, g0, n, k * h);
+    error_plain = std::max(error_plain, std::abs(xp(0) - exact));
+    error_gust = std::max(error_gust, std::abs(xg(0) - exact));
+    CHECK(xg(1) == Approx(n + (g0 - n) * std::exp(-k * h)).epsilon(1e-13));  // the gust row: exact
+  }
+  WARN("vehicle forced by g^2, h = 0.05 s, 2 s: max error exponential_rk4 " << error_plain << ", exponential_rk4_gust "
+                                                                            << error_gust);
+  // g² is a sum of e^{0}, e^{−t}, e^{−2t}: the degree-4 interpolation over h = 0.05 s leaves
+  // (2h)^5/5!/4^4 ≈ 3e-10 of g², here ≤ 0.4 and filtered by 1/50: a few 1e-12.
+  CHECK(error_gust < 1e-10);
+  CHECK(error_gust * 100 < error_plain);
+}
+
+TEST_CASE(
+    "exponential_rk4_gust, two steps per hold, 60-s F-16 Dryden run: sigma, omega and the gust states within 1e-6 "
+    "of CVODE at rtol 1e-10, the metric integrals within 2e-5") {
+  // The accuracy target of the 60-s run (docs/performance.md): state error ≤ 1e-6 of each block's
+  // own scale against CVODE Adams at rtol 1e-10 (itself within 3e-11 of rtol 1e-11 here). Measured:
+  // σ 2.6e-8, ω 8.4e-7, gust 9.5e-12 (1 step per hold: 4.3e-7, 1.0e-5: exponential_rk4 has 1.7e-6,
+  // 7.5e-4). The four integrals (L = 0 rows, RK4 weights on ETDRK4's stages) are less accurate,
+  // 7.5e-6 (rms h1 3.8e-6), and move by < 4 % when Simpson's weights, stage a or b, or the final
+  // state replace them: the stage values at h/2 limit it, not the weights (rk4_hold, 18 substeps:
+  // 1e-8). Bound 2e-5: the measured value with a factor 2.6.
+  const Design d = f16_design();
+  const auto loop = make_loop(d, mode1_law, f16_dryden(d, 1750));
+  const auto x0 = zero_state(loop);
+  const auto reference = simulate(loop, x0, cvode_options(sim::Method::adams, 60, 0.01, 0.01, 1e-10, 1e-15));
+  REQUIRE(reference.report.ok());
+  for (const int k : {1, 2}) {
+    sim::SimulationOptions o = etd_options(k, 60, 0.01, 0.01);
+    o.method = sim::Method::exponential_rk4_gust;
+    const auto tr = simulate_exponential(loop, x0, o);
+    REQUIRE(tr.report.ok());
+    const double sigma = block_error(tr, reference, 0, 3), omega = block_error(tr, reference, 3, 3);
+    const double quadratures = block_error(tr, reference, Mode1Dryden::quadrature_index, 4);
+    const double gust = block_error(tr, reference, Mode1Dryden::gust_index, Mode1Dryden::gust_size);
+    WARN("exponential_rk4_gust, " << k << " steps per hold, 60 s: relative error sigma " << sigma << ", omega " << omega
+                                  << ", gust " << gust << ", quadratures " << quadratures);
+    if (k == 2) {
+      CHECK(sigma < 1e-6);
+      CHECK(omega < 1e-6);
+      CHECK(gust < 1e-6);
+      CHECK(quadratures < 2e-5);
+    } else {
+      CHECK(omega < 3e-5);  // measured 1.0e-5: 50 times better than exponential_rk4's 5.2e-4 (test above)
+    }
+  }
 }

@@ -106,7 +106,7 @@ TEST_CASE(
   CHECK(bdf_error < 30);
   CHECK(adams_bdf < 30);
 
-  // The default gust integrator of f16_gust_L1750.toml: rk4_hold, 18 substeps (docs/simulation.md).
+  // rk4_hold at its stiffness-chosen 18 substeps (the gust default before exponential_rk4_gust).
   const auto rk4 = simulate(loop, x0, rk4_options(18, 60, 0.01, 0.01));
   REQUIRE(rk4.report.ok());
   const double sigma = block_error(rk4, reference, 0, 3), omega = block_error(rk4, reference, 3, 3);

@@ -71,6 +71,7 @@ std::string_view name_of(IntegrationMethod m) noexcept {
     case IntegrationMethod::bdf: return "bdf";
     case IntegrationMethod::rk4_hold: return "rk4_hold";
     case IntegrationMethod::exponential_rk4: return "exponential_rk4";
+    case IntegrationMethod::exponential_rk4_gust: return "exponential_rk4_gust";
   }
   return "?";
 }
@@ -820,10 +821,12 @@ void validate_simulation(Reader& r, Scenario& s) {
   sim.max_step = r.number("simulation.max_step");
   sim.max_steps = r.integer("simulation.max_steps");
   sim.initial_step = r.number("simulation.initial_step");
-  if (s.controller.sample_rate && sim.method && *sim.method == IntegrationMethod::exponential_rk4)
+  if (s.controller.sample_rate && sim.method &&
+      (*sim.method == IntegrationMethod::exponential_rk4 || *sim.method == IntegrationMethod::exponential_rk4_gust))
     r.problem("simulation.method",
-              "exponential_rk4 linearizes the continuous law about the trim and cannot integrate "
-              "the sampled-data controller (controller.sample_rate): use rk4_hold, adams or bdf");
+              std::string(name_of(*sim.method)) +
+                  " linearizes the continuous law about the trim and cannot integrate "
+                  "the sampled-data controller (controller.sample_rate): use rk4_hold, adams or bdf");
   if (sim.duration && sim.output_step && *sim.output_step > *sim.duration)
     r.problem("simulation.output_step", "must not exceed simulation.duration = " + format_number(*sim.duration) +
                                             " (got " + format_number(*sim.output_step) + ")");

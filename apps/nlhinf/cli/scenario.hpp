@@ -64,7 +64,7 @@ enum class Mode { velocity_body_rate, velocity_attitude, hover, hover_velocity_o
 enum class DesignMethod { given, bounds, min_energy, max_convergence };
 enum class GainUnits { normalized, physical };
 enum class GustModel { none, dryden, gauss_markov };
-enum class IntegrationMethod { adams, bdf, rk4_hold, exponential_rk4 };
+enum class IntegrationMethod { adams, bdf, rk4_hold, exponential_rk4, exponential_rk4_gust };
 
 /// The scenario-file spelling of each enumerator ("velocity_body_rate", "given", ...).
 [[nodiscard]] std::string_view name_of(Units u) noexcept;

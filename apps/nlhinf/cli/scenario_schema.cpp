@@ -77,7 +77,7 @@ std::vector<KeySpec> make_keys() {
     {"simulation.output_step", K::number, R::positive, {}, true, false},
     {"simulation.rtol", K::number, R::positive, {}, true, false},
     {"simulation.atol", K::number, R::positive, {}, true, false},
-    {"simulation.method", K::string, R::any, {"adams", "bdf", "rk4_hold", "exponential_rk4"}, true, false},
+    {"simulation.method", K::string, R::any, {"adams", "bdf", "rk4_hold", "exponential_rk4", "exponential_rk4_gust"}, true, false},
     {"simulation.substeps", K::integer, R::at_least_one, {}, true, false},
     {"simulation.max_step", K::number, R::positive, {}, true, false},
     {"simulation.max_steps", K::integer, R::at_least_one, {}, true, false},

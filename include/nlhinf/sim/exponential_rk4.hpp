@@ -33,6 +33,7 @@
 /// Real-time grade for the stepping (Eigen only, noexcept, fixed-size, no heap); computing the
 /// coefficients is a setup step (≈ 30 products of matrices of up to 18 × 18), once per step size.
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -173,6 +174,73 @@ struct ExponentialBlock {
   }
 };
 
+/// φ_0 … φ_K of M and of M/2 (φ_0 = e^M, φ_{k+1}(M) = Σ_j M^j/(j + k + 1)!), by the scaling and
+/// squaring of ExponentialBlock::compute generalized to any K: φ_K(Y) by its degree-18 Taylor
+/// polynomial at ‖Y‖₁ ≤ 1, φ_k(Y) = I/k! + Y φ_{k+1}(Y) downwards, then s ≥ 1 doublings
+///   φ_k(2Z) = 2^−k [φ0(Z) φ_k(Z) + Σ_{j=1..k} φ_j(Z)/(k − j)!].
+/// A setup step (plain loops, as in ExponentialBlock); false when M is not finite.
+template <int K, class Scalar, int N>
+[[nodiscard]] bool phi_functions(const Matrix<Scalar, N, N>& m, std::array<Matrix<Scalar, N, N>, K + 1>& at_m,
+                                 std::array<Matrix<Scalar, N, N>, K + 1>& at_half) noexcept {
+  static_assert(K >= 1 && K < 16, "phi_functions: 1 <= K < 16");
+  using Square = Matrix<Scalar, N, N>;
+  Scalar norm(0);
+  for (int j = 0; j < N; ++j) {
+    Scalar column(0);
+    for (int i = 0; i < N; ++i) {
+      if (!std::isfinite(static_cast<double>(m(i, j)))) return false;
+      column += m(i, j) < Scalar(0) ? -m(i, j) : m(i, j);
+    }
+    norm = column > norm ? column : norm;
+  }
+  int s = 1;
+  Scalar scale = Scalar(0.5);
+  while (norm * scale > Scalar(1) && s < 2100) {
+    scale *= Scalar(0.5);
+    ++s;
+  }
+  const auto multiply = [](const Square& a, const Square& b, Square& out) noexcept {
+    for (int i = 0; i < N; ++i)
+      for (int j = 0; j < N; ++j) {
+        Scalar sum(0);
+        for (int k = 0; k < N; ++k) sum += a(i, k) * b(k, j);
+        out(i, j) = sum;
+      }
+  };
+  Square y = Square::Zero(), t = Square::Zero();
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < N; ++j) y(i, j) = m(i, j) * scale;
+  std::array<Scalar, K + 1> factorial{};  // k!
+  factorial[0] = Scalar(1);
+  for (int k = 1; k <= K; ++k) factorial[k] = factorial[k - 1] * Scalar(k);
+  std::array<Square, K + 1>& phi = at_m;  // φ_k(Y), doubled in place
+  constexpr int degree = 18;
+  phi[K] = Square::Identity();
+  for (int j = degree; j >= 1; --j) {
+    multiply(y, phi[K], t);
+    for (int i = 0; i < N; ++i)
+      for (int l = 0; l < N; ++l) phi[K](i, l) = (i == l ? Scalar(1) : Scalar(0)) + t(i, l) / Scalar(j + K);
+  }
+  for (int i = 0; i < N; ++i)
+    for (int l = 0; l < N; ++l) phi[K](i, l) /= factorial[K];
+  for (int k = K - 1; k >= 0; --k) {
+    multiply(y, phi[k + 1], t);
+    for (int i = 0; i < N; ++i)
+      for (int l = 0; l < N; ++l) phi[k](i, l) = (i == l ? Scalar(1) / factorial[k] : Scalar(0)) + t(i, l);
+  }
+  std::array<Square, K + 1> old{};
+  for (int step = 0; step < s; ++step) {
+    if (step + 1 == s) at_half = phi;
+    old = phi;
+    for (int k = K; k >= 0; --k) {
+      multiply(old[0], old[k], t);
+      for (int j = 1; j <= k; ++j) t += old[j] / factorial[k - j];
+      phi[k] = t / Scalar(1 << k);
+    }
+  }
+  return true;
+}
+
 /// ETDRK4 for a sim::ClosedLoop (or any System with the same state layout: Scalar, State, Noise,
 /// size, gust_index, gust_size, derivative(x, n), initial_state(σ, ω, q)).
 template <class Loop>
@@ -186,21 +254,45 @@ class ExponentialRk4 {
   using Block = ExponentialBlock<Scalar, linear_size>;
   using Jacobian = typename Block::Square;
 
+  /// Quadrature nodes of the gust-only forcing over a step (equally spaced, ends included).
+  static constexpr int gust_nodes = 5;  // s = 0, h/4, h/2, 3h/4, h (step_with_gust_quadrature relies on it)
+  static_assert(gust_nodes == 5, "the node states are formed for s = 0, h/4, h/2, 3h/4, h");
+  using VehicleSquare = Matrix<Scalar, Loop::gust_index, Loop::gust_index>;
+  using GustSquare = Matrix<Scalar, Loop::gust_size, Loop::gust_size>;
+
+  /// The weights of the gust-only forcing (create with gust_quadrature = true; see
+  /// step_with_gust_quadrature): the gust block's transition to the interior nodes s = h/4, 3h/4,
+  /// and the matrices W_j, W'_j of p(h) = Σ_j W_j g(s_j), p(h/2) = Σ_j W'_j g(s_j), where p solves
+  /// ṗ = L_vv p + g(t), p(0) = 0, with g interpolated by the degree-4 polynomial through the nodes:
+  ///   W_j = h Σ_k c_jk k! φ_{k+1}(h L_vv),   W'_j = (h/2) Σ_k c_jk k! 2^−k φ_{k+1}(h L_vv/2),
+  /// c_jk the monomial coefficients (in s/h) of node j's Lagrange polynomial.
+  struct GustQuadrature {
+    bool enabled = false;
+    GustSquare e_quarter = GustSquare::Zero(), phi_quarter = GustSquare::Zero();
+    GustSquare e_three_quarters = GustSquare::Zero(), phi_three_quarters = GustSquare::Zero();
+    std::array<VehicleSquare, gust_nodes> to_end{}, to_half{};
+  };
+
   /// The coefficients of one step size.
   struct Coefficients {
     Scalar h = Scalar(0);
     Block block;
+    GustQuadrature quadrature;  ///< used only when created with gust_quadrature
   };
 
   ExponentialRk4() noexcept = default;
 
   /// Linearizes `loop` at its trim and computes the coefficients for steps of h. The loop is
-  /// copied (a small value type). Status::non_finite_input when L or a coefficient is not finite,
-  /// Status::non_positive_sample_time when h is not a finite number > 0.
-  [[nodiscard]] static Result<ExponentialRk4> create(const Loop& loop, Scalar h) noexcept {
+  /// copied (a small value type). `gust_quadrature`: integrate the gust-only forcing separately
+  /// (step_with_gust_quadrature; the method `exponential_rk4_gust`). Status::non_finite_input when
+  /// L or a coefficient is not finite, Status::non_positive_sample_time when h is not a finite
+  /// number > 0.
+  [[nodiscard]] static Result<ExponentialRk4> create(const Loop& loop, Scalar h,
+                                                     bool gust_quadrature = false) noexcept {
     ExponentialRk4 r;
     if (!(h > Scalar(0)) || !std::isfinite(static_cast<double>(h))) return {Status::non_positive_sample_time, r};
     r.loop_ = loop;
+    r.gust_quadrature_ = gust_quadrature;
     r.reference_ = loop.initial_state(Vector3<Scalar>::Zero(), Vector3<Scalar>::Zero(), identity_quaternion<Scalar>());
     const Noise zero = Noise::Zero();
     // Central differences with step 1e-6 (the reference entries are 0 or 1): truncation
@@ -218,12 +310,20 @@ class ExponentialRk4 {
       if (!r.l_.template bottomLeftCorner<Loop::gust_size, Loop::gust_index>().isZero(Scalar(0)))
         return {Status::non_finite_input, r};
     r.main_ = r.coefficients(h);
-    if (!r.main_.block.finite()) return {Status::non_finite_input, r};
+    if (!r.main_.block.finite() || !r.quadrature_finite(r.main_.quadrature)) return {Status::non_finite_input, r};
     return {Status::ok, r};
   }
 
   /// The coefficients for another step size (a short last hold, an output inside a hold).
-  [[nodiscard]] Coefficients coefficients(Scalar h) const noexcept { return {h, Block::compute(l_, h)}; }
+  [[nodiscard]] Coefficients coefficients(Scalar h) const noexcept {
+    Coefficients c{h, Block::compute(l_, h), GustQuadrature{}};
+    if (gust_quadrature_) c.quadrature = quadrature(h);
+    return c;
+  }
+
+  /// Right-hand sides per step: 4, plus the gust_nodes evaluations of the gust-only forcing.
+  [[nodiscard]] int rhs_per_step() const noexcept { return gust_quadrature_ ? 4 + gust_nodes : 4; }
+  [[nodiscard]] bool gust_quadrature() const noexcept { return gust_quadrature_; }
 
   [[nodiscard]] const Coefficients& main_coefficients() const noexcept { return main_; }
   [[nodiscard]] Scalar step_size() const noexcept { return main_.h; }
@@ -247,6 +347,7 @@ class ExponentialRk4 {
   /// G = B n at every stage: their rows come out as the exact held-input response, and the vehicle
   /// rows need only [X_vv X_vg] of each coefficient X, with X_vg G formed once.
   [[nodiscard]] State step(const State& x, const Noise& n, const Coefficients& c) const noexcept {
+    if (c.quadrature.enabled) return step_with_gust_quadrature(x, n, c);
     const Scalar h = c.h;
     const Block& k = c.block;
     const Scalar half = h / Scalar(2);
@@ -308,6 +409,95 @@ class ExponentialRk4 {
     return out;
   }
 
+  /// One step of c.h with the gust-only forcing integrated separately (`exponential_rk4_gust`).
+  ///
+  /// Why: at one step per hold ETDRK4's ω error (7.5e-4 relative on the certified F-16 loop) comes
+  /// almost all from Eq. (56)'s gust-by-gust terms (−m_s Δω × Δσ, −Δω × I_M Δω): they vary fast
+  /// within a hold and reach the stiff rate loop through ETDRK4's crude last stage. They do not
+  /// depend on the vehicle, and the gust state x_g(t) is known exactly within a step, so they are
+  /// a known function of time: g(t) = N_v(x_ref,v, x_g(t)), the vehicle rows of N with the vehicle
+  /// at the trim. With p the exact response of the vehicle's linear part to g (ṗ = L_vv p + g,
+  /// p(0) = 0; p(h/2), p(h) by the weights of GustQuadrature: exact for g of degree 4 in t, g
+  /// sampled at the gust_nodes nodes), y = x − p obeys ẏ = L (y − x_ref) + N(x) − g(t), whose
+  /// remainder vanishes with the vehicle's deviation. ETDRK4 is applied to y (the stages at h/2
+  /// and h add p back before N is evaluated); the gust rows and the quadratures are as in step().
+  [[nodiscard]] State step_with_gust_quadrature(const State& x, const Noise& n, const Coefficients& c) const noexcept {
+    const Scalar h = c.h;
+    const Block& k = c.block;
+    const GustQuadrature& w = c.quadrature;
+    const Scalar half = h / Scalar(2);
+    const State d = x - reference_;
+    const VehicleVector dv = d.template head<vehicle_size>();
+    const GustVector dg = gust_part(d);
+    const VehicleVector ref_v = reference_.template head<vehicle_size>();
+    const GustVector ref_g = gust_part(reference_);
+
+    State nx = loop_.derivative(x, n);
+    const GustVector g = gust_remainder(nx, dg);  // B n
+    nx.template head<vehicle_size>() -= vehicle_rows(l_, dv, dg);
+    const VehicleVector q_g = vehicle_gust(k.q, g), phi1_g = vehicle_gust(k.h_phi1, g);
+    const VehicleVector e2d = vehicle_rows(k.e_half, dv, dg);
+    const VehicleVector ed = vehicle_rows(k.e, dv, dg);
+
+    // The gust state, exact, at the nodes s_j = j h/4: deviations E(s) d_g + s φ1(s L_gg) B n.
+    std::array<GustVector, gust_nodes> node_g{};
+    if constexpr (gust_size > 0) {
+      node_g[0] = dg;
+      node_g[1] = w.e_quarter.lazyProduct(dg) + w.phi_quarter.lazyProduct(g);
+      node_g[2] = gust_block(k.e_half).lazyProduct(dg) + gust_block(k.q).lazyProduct(g);
+      node_g[3] = w.e_three_quarters.lazyProduct(dg) + w.phi_three_quarters.lazyProduct(g);
+      node_g[4] = gust_block(k.e).lazyProduct(dg) + gust_block(k.h_phi1).lazyProduct(g);
+    }
+    // The gust-only forcing at the nodes, and p(h/2), p(h).
+    std::array<VehicleVector, gust_nodes> forcing{};
+    VehicleVector p_half = VehicleVector::Zero(), p_end = VehicleVector::Zero();
+    for (int j = 0; j < gust_nodes; ++j) {
+      forcing[j] = vehicle_forcing(x, GustVector(ref_g + node_g[j]), node_g[j], n);
+      p_half += w.to_half[j].lazyProduct(forcing[j]);
+      p_end += w.to_end[j].lazyProduct(forcing[j]);
+    }
+    const GustVector a_g = ref_g + node_g[2], end_g = ref_g + node_g[4];
+    const VehicleVector nx_r = vehicle_part(nx) - forcing[0];
+
+    State a = x;
+    a.template head<vehicle_size>() = ref_v + e2d + vehicle_block(k.q).lazyProduct(nx_r) + q_g + p_half;
+    set_gust(a, a_g);
+    a.template tail<quadrature_size>() += half * nx.template tail<quadrature_size>();
+    const VehicleVector l_a_g = vehicle_gust(l_, node_g[2]);
+    const State na = vehicle_remainder(a, n, l_a_g);
+    const VehicleVector na_r = vehicle_part(na) - forcing[2];
+
+    State b = x;
+    b.template head<vehicle_size>() = ref_v + e2d + vehicle_block(k.q).lazyProduct(na_r) + q_g + p_half;
+    set_gust(b, a_g);
+    b.template tail<quadrature_size>() += half * na.template tail<quadrature_size>();
+    const State nb = vehicle_remainder(b, n, l_a_g);
+    const VehicleVector nb_r = vehicle_part(nb) - forcing[2];
+
+    State cs = a;
+    const VehicleVector ay = a.template head<vehicle_size>() - p_half - ref_v;  // y's deviation at h/2
+    cs.template head<vehicle_size>() = ref_v + vehicle_rows(k.e_half, ay, node_g[2]) +
+                                       vehicle_block(k.q).lazyProduct(VehicleVector(Scalar(2) * nb_r - nx_r)) + q_g +
+                                       p_end;
+    set_gust(cs, end_g);
+    cs.template tail<quadrature_size>() +=
+        half * (Scalar(2) * nb.template tail<quadrature_size>() - nx.template tail<quadrature_size>());
+    const State nc = vehicle_remainder(cs, n, vehicle_gust(l_, node_g[4]));
+    const VehicleVector nc_r = vehicle_part(nc) - forcing[4];
+
+    State out;
+    out.template head<vehicle_size>() = ref_v + ed + vehicle_block(k.f1).lazyProduct(nx_r) +
+                                        vehicle_block(k.f2).lazyProduct(VehicleVector(Scalar(2) * (na_r + nb_r))) +
+                                        vehicle_block(k.f3).lazyProduct(nc_r) + phi1_g + p_end;
+    set_gust(out, end_g);
+    out.template tail<quadrature_size>() =
+        x.template tail<quadrature_size>() +
+        (h / Scalar(6)) * (nx.template tail<quadrature_size>() +
+                           Scalar(2) * (na.template tail<quadrature_size>() + nb.template tail<quadrature_size>()) +
+                           nc.template tail<quadrature_size>());
+    return out;
+  }
+
  private:
   static constexpr int vehicle_size = Loop::gust_index;
   static constexpr int gust_size = Loop::gust_size;
@@ -324,6 +514,72 @@ class ExponentialRk4 {
                                        l_gust;
     return r;
   }
+  /// The gust-only forcing g = N_v(x_ref,v, x_g): the vehicle rows of N with the vehicle at the trim
+  /// and the gust state x_g (its deviation dg); the other rows of `x` are irrelevant to it.
+  [[nodiscard]] VehicleVector vehicle_forcing(const State& x, const GustVector& x_g, const GustVector& dg,
+                                              const Noise& n) const noexcept {
+    State s = x;
+    s.template head<vehicle_size>() = reference_.template head<vehicle_size>();
+    set_gust(s, x_g);
+    return VehicleVector(derivative_without_gust_rows(s, n).template head<vehicle_size>()) - vehicle_gust(l_, dg);
+  }
+
+  /// The GustQuadrature of step h (see its comment); enabled = false when a weight is not finite.
+  [[nodiscard]] GustQuadrature quadrature(Scalar h) const noexcept {
+    GustQuadrature q;
+    if constexpr (gust_size > 0) {
+      const Block quarter = Block::compute(l_, h / Scalar(4)), three = Block::compute(l_, Scalar(3) * h / Scalar(4));
+      q.e_quarter = gust_block(quarter.e);
+      q.phi_quarter = gust_block(quarter.h_phi1);
+      q.e_three_quarters = gust_block(three.e);
+      q.phi_three_quarters = gust_block(three.h_phi1);
+    }
+    std::array<VehicleSquare, gust_nodes + 1> at_h{}, at_half{};
+    if (!phi_functions<gust_nodes>(VehicleSquare(vehicle_block(l_) * h), at_h, at_half)) return q;
+    // Monomial coefficients c_jk of the Lagrange polynomials of the nodes t_j = j/(gust_nodes − 1).
+    std::array<std::array<Scalar, gust_nodes>, gust_nodes> c{};
+    for (int j = 0; j < gust_nodes; ++j) {
+      std::array<Scalar, gust_nodes> poly{};  // Π_{m ≠ j} (t − t_m)/(t_j − t_m), lowest degree first
+      poly[0] = Scalar(1);
+      int degree = 0;
+      const Scalar tj = Scalar(j) / Scalar(gust_nodes - 1);
+      for (int m = 0; m < gust_nodes; ++m) {
+        if (m == j) continue;
+        const Scalar tm = Scalar(m) / Scalar(gust_nodes - 1);
+        const Scalar scale = Scalar(1) / (tj - tm);
+        for (int i = degree + 1; i >= 0; --i)
+          poly[i] = ((i > 0 ? poly[i - 1] : Scalar(0)) - tm * (i <= degree ? poly[i] : Scalar(0))) * scale;
+        ++degree;
+      }
+      c[j] = poly;
+    }
+    for (int j = 0; j < gust_nodes; ++j) {
+      q.to_end[j].setZero();
+      q.to_half[j].setZero();
+    }
+    Scalar factorial(1), power(1);  // k!, 2^−k
+    for (int kk = 0; kk < gust_nodes; ++kk) {
+      for (int j = 0; j < gust_nodes; ++j) {
+        q.to_end[j] += (h * c[j][kk] * factorial) * at_h[kk + 1];
+        q.to_half[j] += (h / Scalar(2) * c[j][kk] * factorial * power) * at_half[kk + 1];
+      }
+      factorial *= Scalar(kk + 1);
+      power /= Scalar(2);
+    }
+    q.enabled = true;
+    return q;
+  }
+  /// True unless the gust quadrature was asked for and a weight is not finite.
+  [[nodiscard]] bool quadrature_finite(const GustQuadrature& q) const noexcept {
+    if (!gust_quadrature_) return true;
+    if (!q.enabled) return false;
+    bool ok = nlhinf::detail::all_finite(q.e_quarter) && nlhinf::detail::all_finite(q.phi_quarter) &&
+              nlhinf::detail::all_finite(q.e_three_quarters) && nlhinf::detail::all_finite(q.phi_three_quarters);
+    for (int j = 0; j < gust_nodes; ++j)
+      ok = ok && nlhinf::detail::all_finite(q.to_end[j]) && nlhinf::detail::all_finite(q.to_half[j]);
+    return ok;
+  }
+
   /// f without the gust rows where the loop offers it (sim::ClosedLoop), else f.
   template <class L = Loop>
   [[nodiscard]] auto derivative_without_gust_rows(const State& x, const Noise& n) const noexcept
@@ -387,6 +643,7 @@ class ExponentialRk4 {
   State reference_ = State::Zero();
   Jacobian l_ = Jacobian::Zero();
   Coefficients main_;
+  bool gust_quadrature_ = false;
 };
 
 }  // namespace nlhinf::sim

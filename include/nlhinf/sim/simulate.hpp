@@ -48,6 +48,9 @@ enum class Method {
   bdf,              ///< CVODE BDF (variable step and order)
   rk4_hold,         ///< classical RK4, `substeps` equal steps per hold
   exponential_rk4,  ///< ETDRK4 on the trim linearization (sim/exponential_rk4.hpp), `substeps` per hold
+  /// exponential_rk4 with the gust-only forcing (Eq. 56 with the vehicle at the trim) integrated by
+  /// quadrature (ExponentialRk4::step_with_gust_quadrature), `substeps` per hold
+  exponential_rk4_gust,
 };
 
 /// How to integrate.
@@ -56,7 +59,7 @@ struct SimulationOptions {
   double output_step = 0.1;  ///< output every output_step (s)
   double hold = 0;           ///< noise hold Δt (s); 0 = no gust noise
   Method method = Method::adams;
-  int substeps = 4;    ///< rk4_hold, exponential_rk4: steps per hold
+  int substeps = 4;    ///< rk4_hold, exponential_rk4(_gust): steps per hold
   CvodeOptions cvode;  ///< CVODE tolerances and limits; cvode.max_steps bounds rk4_hold's steps too
 };
 
@@ -137,7 +140,8 @@ template <bool with_exponential = true, class Loop, class NoiseSource, class Sin
   const std::vector<double> outputs = output_times(end, options.output_step);
 
   // The hold grid: the gust sample time; without noise, one segment (CVODE) or output steps (RK4).
-  const bool fixed_step = options.method == Method::rk4_hold || options.method == Method::exponential_rk4;
+  const bool fixed_step = options.method == Method::rk4_hold || options.method == Method::exponential_rk4 ||
+                          options.method == Method::exponential_rk4_gust;
   double hold = options.hold;
   if (!(hold > 0)) hold = fixed_step ? options.output_step : end;
   const TimeGrid holds(hold);
@@ -224,19 +228,22 @@ template <bool with_exponential = true, class Loop, class NoiseSource, class Sin
 
     // The step: classical RK4, or ETDRK4 with its coefficients for the step size (the main one
     // hold/substeps, others cached: a shorter last hold, outputs inside holds).
-    const bool exponential = options.method == Method::exponential_rk4;
+    const bool exponential =
+        options.method == Method::exponential_rk4 || options.method == Method::exponential_rk4_gust;
     constexpr bool layout = with_exponential && detail::has_loop_layout<Loop>::value;
     using Types = detail::exponential_types<Loop, layout>;
     using Exponential = typename Types::integrator;
     Exponential etd{};
+    int rhs_per_step = 4;  // right-hand sides per step (exponential_rk4_gust: + its quadrature nodes)
     std::vector<typename Types::coefficients> extra;
     if (exponential) {
       if constexpr (layout) {
-        const auto created = Exponential::create(loop, hold / substeps);
+        const auto created = Exponential::create(loop, hold / substeps, options.method == Method::exponential_rk4_gust);
         if (!created.ok())
           return fail(IntegrationStatus::non_finite_state, 0.0,
                       "exponential_rk4: the linearization at the trim or its matrix exponentials are not finite");
         etd = created.value;
+        rhs_per_step = etd.rhs_per_step();
       } else {
         return fail(IntegrationStatus::non_finite_state, 0.0,
                     "exponential_rk4 needs a sim::ClosedLoop and simulate<true> (the default)");
@@ -271,7 +278,7 @@ template <bool with_exponential = true, class Loop, class NoiseSource, class Sin
           const double b = i + 1 == substeps ? t_end : t + (i + 1) * h;
           while (j < outputs.size() && outputs[j] < b - tolerance) {
             const State y = advance(static_cast<const State&>(x), n, outputs[j] - a);  // off the trajectory
-            st.rhs_evaluations += 4;
+            st.rhs_evaluations += rhs_per_step;
             if (!nlhinf::detail::all_finite(y)) return fail(IntegrationStatus::non_finite_state, a);
             sink(outputs[j], y);
             ++j;
@@ -279,7 +286,7 @@ template <bool with_exponential = true, class Loop, class NoiseSource, class Sin
           if (st.steps >= budget) return fail(IntegrationStatus::too_many_steps, a);
           const State next =
               advance(static_cast<const State&>(x), n, h);  // h, as rk4_hold: bitwise the same trajectory
-          st.rhs_evaluations += 4;
+          st.rhs_evaluations += rhs_per_step;
           if (!nlhinf::detail::all_finite(next)) return fail(IntegrationStatus::non_finite_state, a);
           x = next;
           ++st.steps;

@@ -1,5 +1,7 @@
 // check, design, run and linearize: load, compute, then write.
+#include <algorithm>
 #include <ostream>
+#include <thread>
 
 #include "cli/commands/commands.hpp"
 #include "cli/commands/design.hpp"
@@ -43,9 +45,11 @@ void run_design(const CommandOptions& options, std::ostream& warnings) {
   if (!warning.empty()) warnings << "warning: " << warning << '\n';
 }
 
-void run_run(const CommandOptions& options, std::ostream& summary) {
+void run_run(const CommandOptions& options, unsigned jobs, std::ostream& summary) {
   const Scenario scenario = load(options);
-  const RunResult result = compute_run(scenario, options.sets);
+  RunRequest request;
+  request.jobs = jobs > 0 ? jobs : std::min(2u, std::max(1u, std::thread::hardware_concurrency()));
+  const RunResult result = compute_run(scenario, options.sets, request);
   write_output(options.output, result.csv);
   summary << run_summary(result);
 }

@@ -30,7 +30,8 @@ void run_design(const CommandOptions& options, std::ostream& warnings);
 
 /// `nlhinf run`: the `run` CSV (after the whole simulation succeeded: a failing run writes no
 /// file); the summary (metrics, integrator statistics, wall time) and warnings go to `summary`.
-void run_run(const CommandOptions& options, std::ostream& summary);
+/// `jobs` threads for the run (RunRequest::jobs; 0 = 2 when the machine has two cores or more).
+void run_run(const CommandOptions& options, unsigned jobs, std::ostream& summary);
 
 /// `nlhinf linearize`: A, B1, B2 of Eq. (15) as `matrix,row,col,value`.
 void run_linearize(const CommandOptions& options);

@@ -22,8 +22,12 @@ using run_detail::Settings;
 // ---- settings ---------------------------------------------------------------------------------
 
 /// Default integrator for a gust scenario when simulation.method is not given (docs/simulation.md,
-/// "Integrators": rk4_hold is an order of magnitude faster than CVODE re-initialized per hold).
-constexpr sim::Method kGustDefault = sim::Method::rk4_hold;
+/// "Integrators"): exponential_rk4_gust at steps of at most kGustDefaultStep, which keeps the
+/// 60-s F-16 run within 1e-6 of CVODE at rtol 1e-10 in every block of the state at a third of
+/// rk4_hold's cost; rk4_hold for a sampled-data controller (which exponential_rk4 cannot
+/// integrate) and for runs started too far from the trim (run_loop, exponential_suits).
+constexpr sim::Method kGustDefault = sim::Method::exponential_rk4_gust;
+constexpr double kGustDefaultStep = 0.005;  // s: 2 steps per 0.01 s hold
 
 Settings resolve(const Scenario& s) {
   const SimulationSpec& sim = s.simulation;
@@ -39,15 +43,21 @@ Settings resolve(const Scenario& s) {
   r.seed = static_cast<std::uint64_t>(s.gust.seed.value_or(1));
   o.hold = s.gust.model == GustModel::none ? 0.0 : r.sample_time;
   if (sim.method) {
-    o.method = *sim.method == IntegrationMethod::bdf               ? sim::Method::bdf
-               : *sim.method == IntegrationMethod::rk4_hold        ? sim::Method::rk4_hold
-               : *sim.method == IntegrationMethod::exponential_rk4 ? sim::Method::exponential_rk4
-                                                                   : sim::Method::adams;
+    o.method = *sim.method == IntegrationMethod::bdf                    ? sim::Method::bdf
+               : *sim.method == IntegrationMethod::rk4_hold             ? sim::Method::rk4_hold
+               : *sim.method == IntegrationMethod::exponential_rk4      ? sim::Method::exponential_rk4
+               : *sim.method == IntegrationMethod::exponential_rk4_gust ? sim::Method::exponential_rk4_gust
+                                                                        : sim::Method::adams;
+  } else if (s.gust.model == GustModel::none) {
+    o.method = sim::Method::adams;
   } else {
-    o.method = s.gust.model == GustModel::none ? sim::Method::adams : kGustDefault;
+    o.method = s.controller.sample_rate ? sim::Method::rk4_hold : kGustDefault;
+    r.method_defaulted = true;
   }
   r.substeps_given = sim.substeps.has_value();
   o.substeps = sim.substeps ? static_cast<int>(std::min<std::int64_t>(*sim.substeps, 1000000)) : 1;
+  if (!sim.substeps && o.method == sim::Method::exponential_rk4_gust && o.hold > 0)
+    o.substeps = static_cast<int>(std::min(1e6, std::max(1.0, std::ceil(o.hold / kGustDefaultStep - 1e-9))));
   o.cvode.rtol = sim.rtol.value_or(1e-8);
   o.cvode.atol = sim.atol.value_or(1e-10);
   o.cvode.max_step = sim.max_step.value_or(0.0);
@@ -62,6 +72,7 @@ std::string method_name(sim::Method m) {
     case sim::Method::bdf: return "bdf";
     case sim::Method::rk4_hold: return "rk4_hold";
     case sim::Method::exponential_rk4: return "exponential_rk4";
+    case sim::Method::exponential_rk4_gust: return "exponential_rk4_gust";
   }
   return "?";
 }
@@ -104,9 +115,10 @@ std::string integrator_text(const sim::SimulationOptions& o, bool substeps_given
                                    ? " per segment (" + format_number(o.hold > 0 ? o.hold : o.output_step) +
                                          " s holds cut at the " + format_number(sample_period) + " s samples)"
                                    : " per " + format_number(o.hold > 0 ? o.hold : o.output_step) + " s hold";
-  if (o.method == sim::Method::exponential_rk4) {
+  if (o.method == sim::Method::exponential_rk4 || o.method == sim::Method::exponential_rk4_gust) {
     text += ", " + std::to_string(o.substeps) + (o.substeps == 1 ? " step per " : " steps per ") +
-            format_number(o.hold > 0 ? o.hold : o.output_step) + " s hold (ETDRK4 on the trim linearization)";
+            format_number(o.hold > 0 ? o.hold : o.output_step) + " s hold (ETDRK4 on the trim linearization" +
+            (o.method == sim::Method::exponential_rk4_gust ? ", the gust-only forcing by quadrature)" : ")");
   } else if (o.method == sim::Method::rk4_hold) {
     text += ", " + std::to_string(o.substeps) + " substeps" + per_hold +
             (substeps_given ? "" : " (chosen from the loop's stiffness)");
@@ -171,7 +183,7 @@ RunResult compute_run(const Scenario& s, const std::vector<std::string>& overrid
 RunResult compute_run(const Scenario& s, const std::vector<std::string>& overrides, const RunRequest& request) {
   const auto start = Clock::now();
   RunResult result;
-  Context c{s, overrides, resolve(s), identity_quaternion<double>(), "", false, request.csv, result};
+  Context c{s, overrides, resolve(s), identity_quaternion<double>(), "", false, request.csv, result, request.jobs};
   const bool open_loop_twin = request.open_loop_twin;
   const Mode mode = s.controller.mode;
   const bool attitude_law = mode == Mode::velocity_attitude || mode == Mode::hover || mode == Mode::hover_velocity_only;

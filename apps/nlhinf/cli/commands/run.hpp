@@ -85,6 +85,9 @@ struct RunRequest {
   bool open_loop_twin = true;         ///< also simulate u = 0 under the same gusts (gust scenarios)
   bool csv = true;                    ///< format the time-series CSV (false: metrics only)
   const DesignRow* design = nullptr;  ///< the scenario's design, already computed (else compute_design)
+  /// Threads for this one run: > 1 integrates the open-loop twin on a second thread during the
+  /// closed loop and formats half the CSV rows there (the same bytes as 1; `nlhinf run --jobs`).
+  unsigned jobs = 1;
 };
 
 /// The CONTRACT.md column names of the `run` CSV, in order.

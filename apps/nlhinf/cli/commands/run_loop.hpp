@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <future>
 #include <limits>
 #include <string>
 #include <type_traits>
@@ -44,10 +45,36 @@ inline double seconds_since(Clock::time_point start) {
 /// The run's settings with every default applied (docs/simulation.md, "Scenario keys").
 struct Settings {
   sim::SimulationOptions options;
-  double sample_time = 0.01;    ///< gust.sample_time
-  std::uint64_t seed = 1;       ///< gust.seed
-  bool substeps_given = false;  ///< else chosen from the closed loop's stiffness (auto_substeps)
+  double sample_time = 0.01;      ///< gust.sample_time
+  std::uint64_t seed = 1;         ///< gust.seed
+  bool substeps_given = false;    ///< else chosen from the closed loop's stiffness (auto_substeps)
+  bool method_defaulted = false;  ///< the gust default (simulation.method not given): see run_loop
 };
+
+/// ∂f/∂x at x with the noise zero, by central differences (steps 1e-6 max(1, |x_i|)).
+template <class Loop>
+Eigen::MatrixXd jacobian_at(const Loop& loop, const typename Loop::State& x) {
+  using State = typename Loop::State;
+  constexpr int n = Loop::size;
+  const typename Loop::Noise zero = Loop::Noise::Zero();
+  Eigen::MatrixXd jacobian(n, n);
+  for (int i = 0; i < n; ++i) {
+    const double h = 1e-6 * std::max(1.0, std::abs(x(i)));
+    State plus = x, minus = x;
+    plus(i) += h;
+    minus(i) -= h;
+    jacobian.col(i) = (loop.derivative(plus, zero) - loop.derivative(minus, zero)) / (2 * h);
+  }
+  return jacobian;
+}
+
+/// The spectral radius of a matrix; NaN when it is not finite or the eigensolver fails.
+inline double spectral_radius(const Eigen::MatrixXd& m) {
+  if (!m.allFinite()) return kNaN;
+  const Eigen::EigenSolver<Eigen::MatrixXd> eigen(m, false);
+  if (eigen.info() != Eigen::Success) return kNaN;
+  return eigen.eigenvalues().cwiseAbs().maxCoeff();
+}
 
 /// rk4_hold's default substeps: k = max(4, ceil(Δt·ρ/0.7)), ρ the spectral radius of the closed
 /// loop's Jacobian at x(0) (central differences). The certified gains make the rate loop fast
@@ -56,24 +83,23 @@ struct Settings {
 /// state error vs CVODE at rtol 1e-10: ≤ 1e-6 relative on σ and on ω (docs/simulation.md).
 template <class Loop>
 int auto_substeps(const Loop& loop, const typename Loop::State& x0, double hold) {
-  using State = typename Loop::State;
-  constexpr int n = Loop::size;
-  const typename Loop::Noise zero = Loop::Noise::Zero();
-  Eigen::MatrixXd jacobian(n, n);
-  for (int i = 0; i < n; ++i) {
-    const double h = 1e-6 * std::max(1.0, std::abs(x0(i)));
-    State plus = x0, minus = x0;
-    plus(i) += h;
-    minus(i) -= h;
-    jacobian.col(i) = (loop.derivative(plus, zero) - loop.derivative(minus, zero)) / (2 * h);
-  }
   constexpr int minimum = 4;
-  if (!jacobian.allFinite()) return minimum;
-  const Eigen::EigenSolver<Eigen::MatrixXd> eigen(jacobian, false);
-  if (eigen.info() != Eigen::Success) return minimum;
-  const double radius = eigen.eigenvalues().cwiseAbs().maxCoeff();
+  const double radius = spectral_radius(jacobian_at(loop, x0));
+  if (!(radius >= 0)) return minimum;
   const double k = std::ceil(hold * radius / 0.7);
   return k < minimum ? minimum : k > 100000 ? 100000 : static_cast<int>(k);
+}
+
+/// Whether the default exponential_rk4_gust suits a run from x0: it linearizes about the trim, and
+/// its accuracy falls with the distance from it (measured, 10-s F-16 Dryden run vs CVODE at rtol
+/// 1e-10: σ within 2.2e-8 from the trim, 1.0e-5 from ω(0) = [0.3, −0.3, 0.3] rad/s, 7.8e-4 from 5
+/// rad/s, where rk4_hold stays within 7e-7). So it is the default only for runs that start at the
+/// trim, as the paper's gust scenarios do; any other start gets rk4_hold.
+template <class Loop>
+bool exponential_suits(const Loop& loop, const typename Loop::State& x0) {
+  const typename Loop::State reference =
+      loop.initial_state(Vector3<double>::Zero(), Vector3<double>::Zero(), identity_quaternion<double>());
+  return x0 == reference;
 }
 
 // ---- the CSV --------------------------------------------------------------------------------
@@ -116,6 +142,11 @@ class RunCsv {
     out_ += '\n';
     ++rows_;
   }
+  /// Appends the rows of `other` (formatted apart, e.g. on another thread).
+  void append(RunCsv&& other) {
+    out_ += other.out_;
+    rows_ += other.rows_;
+  }
   [[nodiscard]] std::size_t rows() const noexcept { return rows_; }
   [[nodiscard]] std::string take() { return std::move(out_); }
 
@@ -133,6 +164,52 @@ class RunCsv {
 
 // ---- one integration ------------------------------------------------------------------------
 
+/// One output of the closed loop, kept to be formatted after the integration (parallel runs).
+struct KeptOutput {
+  double t = 0;
+  sim::LoopSample<double> sample;
+};
+
+/// Formats kept outputs [from, to) as CSV rows.
+template <class Loop>
+void format_rows(RunCsv& csv, const std::vector<KeptOutput>& kept, std::size_t from, std::size_t to, const Loop& loop) {
+  for (std::size_t i = from; i < to; ++i)
+    csv.row(kept[i].t, kept[i].sample, loop.trim(), Loop::LawType::has_lyapunov, Loop::GustType::has_gust_velocities);
+}
+
+/// The gust noise of one integration. The twin must see the closed loop's gusts. Run one after
+/// the other, the closed loop records its samples into a tape (up to 2^22 holds, 128 MiB for
+/// Dryden) and the twin replays it (cheaper than drawing again); beyond the limit, or when the two
+/// run in parallel, the twin draws its own copy of the same stream from its start. One type for
+/// both runs, so sim::simulate is instantiated once per loop type.
+template <class Noise>
+struct NoiseTape {
+  static constexpr std::size_t limit = std::size_t(1) << 22;
+  std::vector<Noise> samples;
+  bool complete = true;  ///< false once the limit was passed (the tape is then dropped)
+};
+template <class Source, class Noise>
+struct NoiseFeed {
+  Source source;                     ///< the stream, from its start
+  NoiseTape<Noise>* tape = nullptr;  ///< recorded (closed loop) or replayed (twin); none: live
+  bool replay = false;
+  std::size_t next = 0;
+  Noise operator()() {
+    if (tape != nullptr && replay) return next < tape->samples.size() ? tape->samples[next++] : source();
+    const Noise n = source();
+    if (tape != nullptr) {
+      if (tape->samples.size() < NoiseTape<Noise>::limit) {
+        tape->samples.push_back(n);
+      } else {
+        tape->complete = false;
+        std::vector<Noise>().swap(tape->samples);
+        tape = nullptr;
+      }
+    }
+    return n;
+  }
+};
+
 struct Outcome {
   sim::SimulationReport report;
   RunMetrics metrics;
@@ -147,17 +224,18 @@ struct is_sampled : std::false_type {};
 template <class Loop>
 struct is_sampled<Loop, std::void_t<decltype(Loop::is_sampled)>> : std::bool_constant<Loop::is_sampled> {};
 
-/// Integrates `loop` from x0, writing every output to `csv` when given, and computes its metrics.
+/// Integrates `loop` from x0, writing every output to `csv` when given (or keeping its sample in
+/// `kept`, to format later), and computes its metrics.
 template <class Loop, class NoiseSource>
 Outcome integrate(const Loop& loop, const typename Loop::State& x0, const sim::SimulationOptions& options,
-                  NoiseSource&& noise, RunCsv* csv) {
+                  NoiseSource&& noise, RunCsv* csv, std::vector<KeptOutput>* kept = nullptr) {
   using State = typename Loop::State;
   Outcome out;
   RunMetrics& m = out.metrics;
   const auto start = Clock::now();
   State x = x0;
   const auto sink = [&](double t, const State& y) {
-    if (csv == nullptr) {  // metrics only (sweeps, the twin): h1 without the rest of a sample
+    if (csv == nullptr && kept == nullptr) {  // metrics only (sweeps, the twin): h1 without the rest of a sample
       const sim::PerformanceSample<double> p = loop.performance(y);
       m.peak_h1 = std::max(m.peak_h1, p.h1);
       m.peak_h1_bar = std::max(m.peak_h1_bar, p.h1_bar);
@@ -170,11 +248,13 @@ Outcome integrate(const Loop& loop, const typename Loop::State& x0, const sim::S
     m.peak_h1_bar = std::max(m.peak_h1_bar, s.h1_bar);
     if constexpr (Loop::attitude_size > 0)
       m.max_quaternion_drift = std::max(m.max_quaternion_drift, std::abs(s.attitude.norm() - 1));
-    {
-      const auto row_start = Clock::now();
-      csv->row(t, s, loop.trim(), Loop::LawType::has_lyapunov, Loop::GustType::has_gust_velocities);
-      out.csv_seconds += seconds_since(row_start);
+    if (kept != nullptr) {
+      kept->push_back({t, s});
+      return;
     }
+    const auto row_start = Clock::now();
+    csv->row(t, s, loop.trim(), Loop::LawType::has_lyapunov, Loop::GustType::has_gust_velocities);
+    out.csv_seconds += seconds_since(row_start);
   };
   out.report = sim::simulate(loop, x, options, noise, sink);
   out.statistics.wall_seconds = seconds_since(start);
@@ -208,8 +288,6 @@ Outcome integrate(const Loop& loop, const typename Loop::State& x0, const sim::S
 
 // ---- laws and gust models -------------------------------------------------------------------
 
-// ---- laws and gust models -------------------------------------------------------------------
-
 /// Everything the runs share.
 struct Context {
   const Scenario& scenario;
@@ -220,6 +298,7 @@ struct Context {
   bool twin = false;       ///< simulate the open-loop twin
   bool csv = true;         ///< format the time-series CSV (sweeps only need the metrics)
   RunResult& result;
+  unsigned jobs = 1;  ///< > 1: the twin and half the CSV rows on a second thread (RunRequest::jobs)
 };
 
 /// "sampled-data controller at f Hz (zero-order hold), ..." for the CSV metadata and the summary (run.cpp).
@@ -236,6 +315,13 @@ void run_loop(Context& c, const Loop& loop, MakeNoise make_noise) {
   RunResult& result = c.result;
   sim::SimulationOptions options = c.settings.options;
   const typename Loop::State x0 = loop.initial_state(s.initial.velocity_error, s.initial.rate_error, c.q0);
+  const double hold = options.hold > 0 ? options.hold : options.output_step;
+  // The gust default, exponential_rk4_gust, where it suits the run (else rk4_hold); its twin is
+  // rk4_hold: without the controller the loop is not stiff, and the undamped twin of a long run
+  // drifts away from the trim the exponential methods linearize about.
+  if (c.settings.method_defaulted && options.method == sim::Method::exponential_rk4_gust &&
+      !exponential_suits(loop, x0))
+    options.method = sim::Method::rk4_hold;
   if (options.method == sim::Method::rk4_hold && !c.settings.substeps_given)
     options.substeps = auto_substeps(loop, x0, options.hold > 0 ? options.hold : options.output_step);
   double sample_period = 0;
@@ -256,30 +342,29 @@ void run_loop(Context& c, const Loop& loop, MakeNoise make_noise) {
   if (s.controller.sample_rate) csv.comment("controller: " + result.controller);
   csv.header();
 
-  // The twin sees the same gusts: the closed loop's noise samples are recorded (up to 2^22 holds,
-  // 128 MiB for Dryden) and replayed, instead of drawn again; beyond, the twin draws its own copy
-  // of the same stream. One callable for both runs, so simulate() is instantiated once per loop.
+  // The open-loop twin: the same gusts (NoiseFeed), its substeps from its own stiffness (without
+  // the controller it is not stiff: F-16, 4 substeps instead of 18); only its metrics are used.
+  // With c.jobs > 1 it runs on a second thread during the closed loop, which then keeps its
+  // outputs and formats the CSV rows in two halves, one per thread: the same bytes either way.
   using Noise = typename Loop::Noise;
-  constexpr std::size_t kTapeLimit = std::size_t(1) << 22;
-  std::vector<Noise> tape;
-  bool taped = c.twin, replaying = false;
-  std::size_t next = 0;
-  auto source = make_noise();
-  auto fresh = make_noise();
-  const auto noise = [&]() -> Noise {
-    if (replaying) return taped && next < tape.size() ? tape[next++] : fresh();
-    const Noise n = source();
-    if (taped) {
-      if (tape.size() < kTapeLimit) {
-        tape.push_back(n);
-      } else {
-        taped = false;
-        std::vector<Noise>().swap(tape);
-      }
-    }
-    return n;
-  };
-  Outcome closed = integrate(loop, x0, options, noise, c.csv ? &csv : nullptr);
+  using Feed = NoiseFeed<decltype(make_noise()), Noise>;
+  const bool parallel = c.twin && c.jobs > 1;
+  const Loop open = loop.uncontrolled();
+  sim::SimulationOptions twin_options = options;
+  if (c.settings.method_defaulted) twin_options.method = sim::Method::rk4_hold;
+  if (c.twin && twin_options.method == sim::Method::rk4_hold && !c.settings.substeps_given)
+    twin_options.substeps = auto_substeps(open, x0, hold);
+  NoiseTape<Noise> tape;
+  Feed closed_feed{make_noise(), c.twin && !parallel ? &tape : nullptr};
+  Feed twin_feed{make_noise()};
+  std::future<Outcome> twin_run;
+  if (parallel)
+    twin_run = std::async(std::launch::async, [&] { return integrate(open, x0, twin_options, twin_feed, nullptr); });
+
+  std::vector<KeptOutput> kept;
+  const bool keep = parallel && c.csv;
+  if (keep) kept.reserve(times.size() + 1);
+  Outcome closed = integrate(loop, x0, options, closed_feed, c.csv && !keep ? &csv : nullptr, keep ? &kept : nullptr);
   if (closed.samples) {
     SampledRunStatistics st;
     st.sample_rate = *s.controller.sample_rate;
@@ -289,6 +374,19 @@ void run_loop(Context& c, const Loop& loop, MakeNoise make_noise) {
     result.sampled = st;
   }
   if (!closed.report.ok()) integrator_failed(s, closed.report, options.duration, "");
+  if (keep) {
+    const auto start = Clock::now();
+    const std::size_t half = kept.size() / 2;
+    auto second = std::async(std::launch::async, [&] {
+      RunCsv part(kept.size() - half);
+      format_rows(part, kept, half, kept.size(), loop);
+      return part;
+    });
+    format_rows(csv, kept, 0, half, loop);
+    csv.append(second.get());
+    closed.csv_seconds = seconds_since(start);
+    closed.statistics.wall_seconds += closed.csv_seconds;
+  }
   result.metrics = closed.metrics;
   result.statistics = closed.statistics;
   result.rows = csv.rows();
@@ -296,15 +394,17 @@ void run_loop(Context& c, const Loop& loop, MakeNoise make_noise) {
   result.csv_seconds = closed.csv_seconds;
 
   if (c.twin) {
-    const Loop open = loop.uncontrolled();
-    // The twin's substeps from its own stiffness: without the controller it is not stiff (F-16:
-    // 4 substeps instead of 18), and its only use is the integral metrics.
-    sim::SimulationOptions twin_options = options;
-    if (options.method == sim::Method::rk4_hold && !c.settings.substeps_given)
-      twin_options.substeps = auto_substeps(open, x0, options.hold > 0 ? options.hold : options.output_step);
     result.twin_integrator = integrator_text(twin_options, c.settings.substeps_given, sample_period);
-    replaying = true;
-    Outcome twin = integrate(open, x0, twin_options, noise, nullptr);
+    Outcome twin;
+    if (parallel) {
+      twin = twin_run.get();
+    } else {
+      if (tape.complete) {
+        twin_feed.tape = &tape;
+        twin_feed.replay = true;
+      }
+      twin = integrate(open, x0, twin_options, twin_feed, nullptr);
+    }
     if (!twin.report.ok()) integrator_failed(s, twin.report, options.duration, " in the open-loop twin (u = 0)");
     result.open_loop = twin.metrics;
     result.open_loop_statistics = twin.statistics;
