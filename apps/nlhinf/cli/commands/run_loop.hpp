@@ -8,12 +8,15 @@
 /// ASan build, the longest step of CI).
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <future>
 #include <limits>
+#include <optional>
 #include <string>
+#include <thread>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -164,18 +167,76 @@ class RunCsv {
 
 // ---- one integration ------------------------------------------------------------------------
 
-/// One output of the closed loop, kept to be formatted after the integration (parallel runs).
+/// One output of the closed loop, kept to be formatted apart from the integration.
 struct KeptOutput {
   double t = 0;
   sim::LoopSample<double> sample;
 };
 
-/// Formats kept outputs [from, to) as CSV rows.
-template <class Loop>
-void format_rows(RunCsv& csv, const std::vector<KeptOutput>& kept, std::size_t from, std::size_t to, const Loop& loop) {
-  for (std::size_t i = from; i < to; ++i)
-    csv.row(kept[i].t, kept[i].sample, loop.trim(), Loop::LawType::has_lyapunov, Loop::GustType::has_gust_velocities);
-}
+/// The closed loop's outputs handed to two threads that format them as CSV rows while the
+/// integration still runs (parallel runs): the integrating thread publishes each output, and either
+/// thread claims the next chunk of kChunk rows once all of its outputs are published. The chunks
+/// are concatenated in order: the bytes do not depend on who formatted what.
+class RowPipe {
+ public:
+  static constexpr std::size_t kChunk = 256;
+
+  /// For `expected` outputs (more are kept in order and formatted at the end by the caller).
+  explicit RowPipe(std::size_t expected) : rows_(expected) {
+    const std::size_t count = (expected + kChunk - 1) / kChunk;
+    chunks_.reserve(count);
+    for (std::size_t i = 0; i < count; ++i) chunks_.emplace_back(kChunk);
+  }
+
+  /// Called by the integrating thread for each output, in order.
+  void publish(double t, const sim::LoopSample<double>& s) {
+    const std::size_t i = published_.load(std::memory_order_relaxed);
+    if (i < rows_.size()) {
+      rows_[i] = {t, s};
+      published_.store(i + 1, std::memory_order_release);
+    } else {
+      extra_.push_back({t, s});  // only this thread touches it, read after finish()
+    }
+  }
+  /// No more outputs (the integration ended, normally or not): waiting formatters stop waiting.
+  void finish() noexcept { finished_.store(true, std::memory_order_release); }
+
+  /// Formats chunks until none is left; both threads call it, each chunk is formatted once.
+  template <class Loop>
+  void format(const Loop& loop) {
+    for (;;) {
+      const std::size_t c = next_chunk_.fetch_add(1, std::memory_order_relaxed);
+      if (c >= chunks_.size()) return;
+      const std::size_t from = c * kChunk, to = std::min(rows_.size(), from + kChunk);
+      std::size_t available = published_.load(std::memory_order_acquire);
+      while (available < to && !finished_.load(std::memory_order_acquire)) {
+        std::this_thread::yield();
+        available = published_.load(std::memory_order_acquire);
+      }
+      available = published_.load(std::memory_order_acquire);
+      for (std::size_t i = from; i < std::min(to, available); ++i) row(chunks_[c], rows_[i], loop);
+    }
+  }
+
+  /// Appends every formatted row, in order, to `csv` (after both formatters returned).
+  template <class Loop>
+  void append_to(RunCsv& csv, const Loop& loop) {
+    for (RunCsv& c : chunks_) csv.append(std::move(c));
+    for (const KeptOutput& k : extra_) row(csv, k, loop);
+  }
+
+ private:
+  template <class Loop>
+  static void row(RunCsv& csv, const KeptOutput& k, const Loop& loop) {
+    csv.row(k.t, k.sample, loop.trim(), Loop::LawType::has_lyapunov, Loop::GustType::has_gust_velocities);
+  }
+  std::vector<KeptOutput> rows_;  // sized up front: never reallocated while another thread reads it
+  std::vector<KeptOutput> extra_;
+  std::vector<RunCsv> chunks_;
+  std::atomic<std::size_t> published_{0};
+  std::atomic<std::size_t> next_chunk_{0};
+  std::atomic<bool> finished_{false};
+};
 
 /// The gust noise of one integration. The twin must see the closed loop's gusts. Run one after
 /// the other, the closed loop records its samples into a tape (up to 2^22 holds, 128 MiB for
@@ -224,18 +285,18 @@ struct is_sampled : std::false_type {};
 template <class Loop>
 struct is_sampled<Loop, std::void_t<decltype(Loop::is_sampled)>> : std::bool_constant<Loop::is_sampled> {};
 
-/// Integrates `loop` from x0, writing every output to `csv` when given (or keeping its sample in
-/// `kept`, to format later), and computes its metrics.
+/// Integrates `loop` from x0, writing every output to `csv` when given (or publishing its sample
+/// to `pipe`, formatted by other threads), and computes its metrics.
 template <class Loop, class NoiseSource>
 Outcome integrate(const Loop& loop, const typename Loop::State& x0, const sim::SimulationOptions& options,
-                  NoiseSource&& noise, RunCsv* csv, std::vector<KeptOutput>* kept = nullptr) {
+                  NoiseSource&& noise, RunCsv* csv, RowPipe* pipe = nullptr) {
   using State = typename Loop::State;
   Outcome out;
   RunMetrics& m = out.metrics;
   const auto start = Clock::now();
   State x = x0;
   const auto sink = [&](double t, const State& y) {
-    if (csv == nullptr && kept == nullptr) {  // metrics only (sweeps, the twin): h1 without the rest of a sample
+    if (csv == nullptr && pipe == nullptr) {  // metrics only (sweeps, the twin): h1 without the rest of a sample
       const sim::PerformanceSample<double> p = loop.performance(y);
       m.peak_h1 = std::max(m.peak_h1, p.h1);
       m.peak_h1_bar = std::max(m.peak_h1_bar, p.h1_bar);
@@ -248,8 +309,8 @@ Outcome integrate(const Loop& loop, const typename Loop::State& x0, const sim::S
     m.peak_h1_bar = std::max(m.peak_h1_bar, s.h1_bar);
     if constexpr (Loop::attitude_size > 0)
       m.max_quaternion_drift = std::max(m.max_quaternion_drift, std::abs(s.attitude.norm() - 1));
-    if (kept != nullptr) {
-      kept->push_back({t, s});
+    if (pipe != nullptr) {
+      pipe->publish(t, s);
       return;
     }
     const auto row_start = Clock::now();
@@ -344,8 +405,8 @@ void run_loop(Context& c, const Loop& loop, MakeNoise make_noise) {
 
   // The open-loop twin: the same gusts (NoiseFeed), its substeps from its own stiffness (without
   // the controller it is not stiff: F-16, 4 substeps instead of 18); only its metrics are used.
-  // With c.jobs > 1 it runs on a second thread during the closed loop, which then keeps its
-  // outputs and formats the CSV rows in two halves, one per thread: the same bytes either way.
+  // With c.jobs > 1 it runs on a second thread during the closed loop, and then that thread helps
+  // format the closed loop's CSV rows as they come (RowPipe): the same bytes either way.
   using Noise = typename Loop::Noise;
   using Feed = NoiseFeed<decltype(make_noise()), Noise>;
   const bool parallel = c.twin && c.jobs > 1;
@@ -357,14 +418,30 @@ void run_loop(Context& c, const Loop& loop, MakeNoise make_noise) {
   NoiseTape<Noise> tape;
   Feed closed_feed{make_noise(), c.twin && !parallel ? &tape : nullptr};
   Feed twin_feed{make_noise()};
+  const bool piped = parallel && c.csv;
+  std::optional<RowPipe> pipe;
+  if (piped) pipe.emplace(times.size() + 1);  // the outputs at 0 and at `times`
+  /// Tells the pipe the closed loop is over however it ends, so no formatter waits forever.
+  struct Finish {
+    std::optional<RowPipe>& pipe;
+    ~Finish() {
+      if (pipe) pipe->finish();
+    }
+  };
   std::future<Outcome> twin_run;
-  if (parallel)
-    twin_run = std::async(std::launch::async, [&] { return integrate(open, x0, twin_options, twin_feed, nullptr); });
+  if (parallel) {
+    twin_run = std::async(std::launch::async, [&] {
+      Outcome twin = integrate(open, x0, twin_options, twin_feed, nullptr);
+      if (pipe) pipe->format(loop);
+      return twin;
+    });
+  }
 
-  std::vector<KeptOutput> kept;
-  const bool keep = parallel && c.csv;
-  if (keep) kept.reserve(times.size() + 1);
-  Outcome closed = integrate(loop, x0, options, closed_feed, c.csv && !keep ? &csv : nullptr, keep ? &kept : nullptr);
+  Outcome closed;
+  {
+    const Finish finish{pipe};
+    closed = integrate(loop, x0, options, closed_feed, c.csv && !piped ? &csv : nullptr, piped ? &*pipe : nullptr);
+  }
   if (closed.samples) {
     SampledRunStatistics st;
     st.sample_rate = *s.controller.sample_rate;
@@ -374,18 +451,17 @@ void run_loop(Context& c, const Loop& loop, MakeNoise make_noise) {
     result.sampled = st;
   }
   if (!closed.report.ok()) integrator_failed(s, closed.report, options.duration, "");
-  if (keep) {
+  std::optional<Outcome> twin_parallel;
+  if (piped) {
+    // What formatting adds after the integration: the rows the second thread has not done yet.
     const auto start = Clock::now();
-    const std::size_t half = kept.size() / 2;
-    auto second = std::async(std::launch::async, [&] {
-      RunCsv part(kept.size() - half);
-      format_rows(part, kept, half, kept.size(), loop);
-      return part;
-    });
-    format_rows(csv, kept, 0, half, loop);
-    csv.append(second.get());
+    pipe->format(loop);
+    twin_parallel = twin_run.get();
+    pipe->append_to(csv, loop);
     closed.csv_seconds = seconds_since(start);
     closed.statistics.wall_seconds += closed.csv_seconds;
+  } else if (parallel) {
+    twin_parallel = twin_run.get();
   }
   result.metrics = closed.metrics;
   result.statistics = closed.statistics;
@@ -396,8 +472,8 @@ void run_loop(Context& c, const Loop& loop, MakeNoise make_noise) {
   if (c.twin) {
     result.twin_integrator = integrator_text(twin_options, c.settings.substeps_given, sample_period);
     Outcome twin;
-    if (parallel) {
-      twin = twin_run.get();
+    if (twin_parallel) {
+      twin = std::move(*twin_parallel);
     } else {
       if (tape.complete) {
         twin_feed.tape = &tape;
