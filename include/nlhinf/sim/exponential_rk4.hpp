@@ -401,11 +401,7 @@ class ExponentialRk4 {
         vehicle_block(k.f3).lazyProduct(vehicle_part(nc)) + phi1_g;
     set_gust(out, end_g);
     // The weights for L = 0 (the quadratures): h/6 (1, 2, 2, 1), classical RK4.
-    out.template tail<quadrature_size>() =
-        x.template tail<quadrature_size>() +
-        (h / Scalar(6)) * (nx.template tail<quadrature_size>() +
-                           Scalar(2) * (na.template tail<quadrature_size>() + nb.template tail<quadrature_size>()) +
-                           nc.template tail<quadrature_size>());
+    out.template tail<quadrature_size>() = quadrature_step(x, nx, na, nb, nc, h);
     return out;
   }
 
@@ -490,11 +486,7 @@ class ExponentialRk4 {
                                         vehicle_block(k.f2).lazyProduct(VehicleVector(Scalar(2) * (na_r + nb_r))) +
                                         vehicle_block(k.f3).lazyProduct(nc_r) + phi1_g + p_end;
     set_gust(out, end_g);
-    out.template tail<quadrature_size>() =
-        x.template tail<quadrature_size>() +
-        (h / Scalar(6)) * (nx.template tail<quadrature_size>() +
-                           Scalar(2) * (na.template tail<quadrature_size>() + nb.template tail<quadrature_size>()) +
-                           nc.template tail<quadrature_size>());
+    out.template tail<quadrature_size>() = quadrature_step(x, nx, na, nb, nc, h);
     return out;
   }
 
@@ -578,6 +570,17 @@ class ExponentialRk4 {
     for (int j = 0; j < gust_nodes; ++j)
       ok = ok && nlhinf::detail::all_finite(q.to_end[j]) && nlhinf::detail::all_finite(q.to_half[j]);
     return ok;
+  }
+
+  /// The quadrature rows after a step (L = 0 there: classical RK4, weights h/6 (1, 2, 2, 1) on the
+  /// stages' right-hand sides).
+  [[nodiscard]] static Vector<Scalar, Loop::size - linear_size> quadrature_step(const State& x, const State& nx,
+                                                                                const State& na, const State& nb,
+                                                                                const State& nc, Scalar h) noexcept {
+    return x.template tail<quadrature_size>() +
+           (h / Scalar(6)) * (nx.template tail<quadrature_size>() +
+                              Scalar(2) * (na.template tail<quadrature_size>() + nb.template tail<quadrature_size>()) +
+                              nc.template tail<quadrature_size>());
   }
 
   /// f without the gust rows where the loop offers it (sim::ClosedLoop), else f.
