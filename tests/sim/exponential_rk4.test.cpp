@@ -228,6 +228,32 @@ TEST_CASE(
 }
 
 TEST_CASE(
+    "exponential_rk4_gust, the gust default, in the attitude modes from the trim: mode 2 (F-16, Dryden) and hover "
+    "(Lynx, Gauss-Markov), two steps per hold, within 1e-6 of CVODE") {
+  const auto check = [](const auto& loop, const char* name) {
+    const auto x0 = zero_state(loop);
+    const auto reference = simulate(loop, x0, cvode_options(sim::Method::adams, 20, 0.01, 0.01, 1e-10, 1e-15));
+    sim::SimulationOptions o = etd_options(2, 20, 0.01, 0.01);
+    o.method = sim::Method::exponential_rk4_gust;
+    const auto tr = simulate_exponential(loop, x0, o);
+    REQUIRE(reference.report.ok());
+    REQUIRE(tr.report.ok());
+    const double sigma = block_error(tr, reference, 0, 3), omega = block_error(tr, reference, 3, 3),
+                 attitude = block_error(tr, reference, 6, 4);
+    WARN("exponential_rk4_gust, " << name << ", 2 steps per hold, 20 s from the trim: relative error sigma " << sigma
+                                  << ", omega " << omega << ", q " << attitude);
+    // The 1e-6 of the default's accuracy target itself. Measured: mode 2 σ 2.5e-8, ω 8.4e-7,
+    // q 4.2e-13; hover 2.3e-10, 1.5e-9, 1.1e-14 (its gust forcing is linear in the gust state).
+    CHECK(sigma < 1e-6);
+    CHECK(omega < 1e-6);
+    CHECK(attitude < 1e-6);
+  };
+  const Design f16 = f16_design(Gains::bounds, true);
+  check(make_loop(f16, mode2_law, f16_dryden(f16, 1750)), "mode 2 (F-16, Dryden)");
+  check(make_loop(lynx_design(), hover_law, hover_gauss_markov()), "hover (Lynx, Gauss-Markov)");
+}
+
+TEST_CASE(
     "exponential_rk4: the gust-by-gust terms of Eq. (56) make nearly all of its omega error (F-16, Dryden, 1 step per "
     "hold)") {
   // docs/performance.md ("60-s run"): why one step per hold leaves omega at 7.5e-4 relative
