@@ -29,24 +29,10 @@ Sampled<Law, Gust> sampled(const sim::ClosedLoop<Law, Gust>& loop, double rate,
   return Sampled<Law, Gust>(loop, c.value, rate);
 }
 
-/// Runs any loop (continuous or sampled) with the gust noise of (seed 1, run 0).
+/// Runs any loop (continuous or sampled) with the gust noise of (seed 1, run 0): the fixture's.
 template <class Loop, bool with_exponential = false>
 Trajectory<Loop> run(const Loop& loop, const typename Loop::State& x0, const sim::SimulationOptions& o) {
-  Trajectory<Loop> tr;
-  typename Loop::State x = x0;
-  const auto sink = [&](double t, const typename Loop::State& y) {
-    tr.t.push_back(t);
-    tr.x.push_back(y);
-  };
-  if constexpr (Loop::GustType::state_size > 0) {
-    HeldNoiseSource<typename Loop::GustType::Filter> source(1, 0, loop.gust().filter());
-    tr.report = sim::simulate<with_exponential>(
-        loop, x, o, [&] { return source.next(); }, sink);
-  } else {
-    tr.report = sim::simulate<with_exponential>(
-        loop, x, o, [] { return typename Loop::Noise(); }, sink);
-  }
-  return tr;
+  return simulate<Loop, with_exponential>(loop, x0, o);
 }
 
 /// max over common output times of ‖[σ; ω](sampled) − [σ; ω](continuous)‖∞, each block relative

@@ -132,7 +132,7 @@ Trajectory<Loop> simulate(const Loop& loop, const typename Loop::State& x0, cons
     tr.t.push_back(t);
     tr.x.push_back(y);
   };
-  if constexpr (Loop::gust_size > 0) {
+  if constexpr (Loop::GustType::state_size > 0) {  // GustType: ClosedLoop's and SampledLoop's alike
     HeldNoiseSource<typename Loop::GustType::Filter> source(seed, 0, loop.gust().filter());
     tr.report = sim::simulate<with_exponential>(
         loop, x, o, [&] { return source.next(); }, sink);

@@ -384,7 +384,7 @@ void run_loop(Context& c, const Loop& loop, MakeNoise make_noise) {
       !exponential_suits(loop, x0))
     options.method = sim::Method::rk4_hold;
   if (options.method == sim::Method::rk4_hold && !c.settings.substeps_given)
-    options.substeps = auto_substeps(loop, x0, options.hold > 0 ? options.hold : options.output_step);
+    options.substeps = auto_substeps(loop, x0, hold);
   double sample_period = 0;
   if constexpr (is_sampled<Loop>::value) sample_period = 1 / loop.sample_rate();
   result.integrator = integrator_text(options, c.settings.substeps_given, sample_period);
