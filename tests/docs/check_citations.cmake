@@ -1,0 +1,225 @@
+# Keeps the repository's citations honest: everything it cites must be in the repository.
+# Invoked as
+#   cmake -DSOURCE=<repository root> -P check_citations.cmake
+# Scans every text file under include/ apps/ tests/ bench/ examples/ scripts/ cmake/ fuzz/ data/
+# docs/, and README.md and CMakeLists.txt at the root (build/ folders and binary files skipped),
+# and fails listing every problem as FILE:LINE: what:
+#   (a) "ERRATA n" (n a number, optionally followed by a letter) is cited, and docs/errata.md has
+#       no heading "## ERRATA n — ...";
+#   (b) a file that is not in the repository is named: CONTRACT.md, ERRATA.md, design-choices.md,
+#       or a path into ../shared (this script excepted);
+#   (c) a relative markdown link [text](path) or [text](path#anchor) in docs/*.md, docs/dev/*.md or
+#       a README.md points to a file or folder that does not exist (outside code blocks and code
+#       spans; links with a scheme, such as https:, and pure #anchors are not checked);
+#   (d) a path docs/<name>.md (or docs/dev/<name>.md) mentioned anywhere names a file that does
+#       not exist.
+cmake_minimum_required(VERSION 3.25)
+
+if(NOT DEFINED SOURCE OR NOT IS_DIRECTORY "${SOURCE}")
+  message(FATAL_ERROR "usage: cmake -DSOURCE=<repository root> -P check_citations.cmake")
+endif()
+get_filename_component(SOURCE "${SOURCE}" REALPATH)
+get_filename_component(self "${CMAKE_CURRENT_LIST_FILE}" REALPATH)
+
+set(problems "")
+set(problem_count 0)
+macro(problem where text)
+  string(APPEND problems "  ${where}: ${text}\n")
+  math(EXPR problem_count "${problem_count} + 1")
+endmacro()
+
+# ';' and brackets would split or join CMake list elements: masked while lines are list elements.
+function(lines_of out text)
+  string(REPLACE ";" "<semicolon>" text "${text}")
+  string(REPLACE "[" "<lb>" text "${text}")
+  string(REPLACE "]" "<rb>" text "${text}")
+  string(REPLACE "\r" "" text "${text}")
+  string(REPLACE "\n" ";" text "${text}")
+  set(${out} "${text}" PARENT_SCOPE)
+endfunction()
+function(unmasked out text)
+  string(REPLACE "<semicolon>" ";" text "${text}")
+  string(REPLACE "<lb>" "[" text "${text}")
+  string(REPLACE "<rb>" "]" text "${text}")
+  set(${out} "${text}" PARENT_SCOPE)
+endfunction()
+
+# True when the file holds a NUL byte in its first 8 KiB (a binary file).
+function(is_binary out path)
+  file(READ "${path}" hex LIMIT 8192 HEX)
+  string(REGEX REPLACE "(..)" "\\1 " hex "${hex}")
+  string(FIND " ${hex}" " 00 " at)
+  if(at LESS 0)
+    set(${out} FALSE PARENT_SCOPE)
+  else()
+    set(${out} TRUE PARENT_SCOPE)
+  endif()
+endfunction()
+
+# --- The files --------------------------------------------------------------------------------
+set(files "")
+foreach(tree IN ITEMS include apps tests bench examples scripts cmake fuzz data docs)
+  if(IS_DIRECTORY "${SOURCE}/${tree}")
+    file(GLOB_RECURSE found LIST_DIRECTORIES false RELATIVE "${SOURCE}" "${SOURCE}/${tree}/*")
+    list(APPEND files ${found})
+  endif()
+endforeach()
+foreach(top IN ITEMS README.md CMakeLists.txt)
+  if(EXISTS "${SOURCE}/${top}")
+    list(APPEND files "${top}")
+  endif()
+endforeach()
+list(FILTER files EXCLUDE REGEX "(^|/)build/")
+list(FILTER files EXCLUDE REGEX "\\.(png|jpe?g|gif|bmp|ico|pdf|svgz|gz|xz|bz2|zst|zip|tar|o|a|so|dylib|dll|exe)$")
+list(SORT files)
+
+# --- The errata headings ----------------------------------------------------------------------
+set(errata_file "${SOURCE}/docs/errata.md")
+set(defined "")
+if(EXISTS "${errata_file}")
+  file(STRINGS "${errata_file}" headings ENCODING UTF-8 REGEX "^## ERRATA [0-9]+[a-z]? — ")
+  foreach(h IN LISTS headings)
+    string(REGEX REPLACE "^## ERRATA ([0-9]+[a-z]?) — .*$" "\\1" n "${h}")
+    list(APPEND defined "${n}")
+  endforeach()
+else()
+  problem("docs/errata.md" "missing: every ERRATA citation needs its heading there")
+endif()
+
+# --- The checks -------------------------------------------------------------------------------
+set(forbidden_regex "CONTRACT\\.md|ERRATA\\.md|design-choices\\.md|\\.\\./shared")
+set(docs_path_regex "(^|[^A-Za-z0-9_./-])(docs/([A-Za-z0-9_-]+/)*[A-Za-z0-9_.-]+\\.md)")
+set(scanned 0)
+
+foreach(rel IN LISTS files)
+  set(path "${SOURCE}/${rel}")
+  if(IS_SYMLINK "${path}" AND NOT EXISTS "${path}")
+    continue()
+  endif()
+  is_binary(binary "${path}")
+  if(binary)
+    continue()
+  endif()
+  math(EXPR scanned "${scanned} + 1")
+  file(READ "${path}" content)
+  get_filename_component(real "${path}" REALPATH)
+  get_filename_component(name "${rel}" NAME)
+  get_filename_component(dir "${path}" DIRECTORY)
+
+  set(markdown FALSE)
+  if(rel MATCHES "^docs/([^/]+|dev/[^/]+)\\.md$" OR name STREQUAL "README.md")
+    set(markdown TRUE)
+  endif()
+
+  # What the whole file needs a line-by-line look for (most files need none).
+  set(bad_errata "")
+  string(REGEX MATCHALL "ERRATA [0-9]+[a-z]?" cited "${content}")
+  list(REMOVE_DUPLICATES cited)
+  foreach(c IN LISTS cited)
+    string(REGEX REPLACE "^ERRATA " "" n "${c}")
+    if(NOT n IN_LIST defined)
+      list(APPEND bad_errata "${n}")
+    endif()
+  endforeach()
+  set(check_forbidden FALSE)
+  if(NOT real STREQUAL self AND content MATCHES "${forbidden_regex}")
+    set(check_forbidden TRUE)
+  endif()
+  set(check_docs_paths FALSE)
+  string(REGEX MATCHALL "${docs_path_regex}" mentioned "${content}")
+  foreach(m IN LISTS mentioned)
+    string(REGEX REPLACE "^${docs_path_regex}$" "\\2" p "${m}")
+    if(NOT EXISTS "${SOURCE}/${p}")
+      set(check_docs_paths TRUE)
+    endif()
+  endforeach()
+  if(bad_errata STREQUAL "" AND NOT check_forbidden AND NOT check_docs_paths AND NOT markdown)
+    continue()
+  endif()
+
+  lines_of(lines "${content}")
+  set(line_number 0)
+  set(in_code FALSE)
+  foreach(masked IN LISTS lines)
+    math(EXPR line_number "${line_number} + 1")
+    set(where "${rel}:${line_number}")
+
+    # (a) ERRATA citations without a heading.
+    if(NOT bad_errata STREQUAL "" AND masked MATCHES "ERRATA [0-9]")
+      string(REGEX MATCHALL "ERRATA [0-9]+[a-z]?" here "${masked}")
+      foreach(c IN LISTS here)
+        string(REGEX REPLACE "^ERRATA " "" n "${c}")
+        if(n IN_LIST bad_errata)
+          problem("${where}" "cites ERRATA ${n}, but docs/errata.md has no heading '## ERRATA ${n} — ...'")
+        endif()
+      endforeach()
+    endif()
+
+    # (b) files that are not in the repository.
+    if(check_forbidden AND masked MATCHES "${forbidden_regex}")
+      string(REGEX MATCHALL "${forbidden_regex}" here "${masked}")
+      list(REMOVE_DUPLICATES here)
+      foreach(f IN LISTS here)
+        problem("${where}" "names ${f}, which is not in the repository (cite docs/cli.md or docs/errata.md)")
+      endforeach()
+    endif()
+
+    # (d) docs/<name>.md paths.
+    if(check_docs_paths AND masked MATCHES "docs/")
+      string(REGEX MATCHALL "${docs_path_regex}" here "${masked}")
+      set(paths "")
+      foreach(m IN LISTS here)
+        string(REGEX REPLACE "^${docs_path_regex}$" "\\2" p "${m}")
+        list(APPEND paths "${p}")
+      endforeach()
+      list(REMOVE_DUPLICATES paths)
+      foreach(p IN LISTS paths)
+        if(NOT EXISTS "${SOURCE}/${p}")
+          problem("${where}" "names ${p}, which does not exist")
+        endif()
+      endforeach()
+    endif()
+
+    # (c) relative markdown links, outside fenced code blocks and code spans.
+    if(markdown)
+      if(masked MATCHES "^[ \t]*(```|~~~)")
+        if(in_code)
+          set(in_code FALSE)
+        else()
+          set(in_code TRUE)
+        endif()
+        continue()
+      endif()
+      if(in_code OR NOT masked MATCHES "<rb>\\(")
+        continue()
+      endif()
+      string(REGEX REPLACE "`[^`]*`" "" text "${masked}")
+      string(REGEX MATCHALL "<rb>\\([^)]*\\)" links "${text}")
+      foreach(l IN LISTS links)
+        string(REGEX REPLACE "^<rb>\\((.*)\\)$" "\\1" target "${l}")
+        unmasked(target "${target}")
+        string(STRIP "${target}" target)
+        string(REGEX REPLACE "^<([^>]*)>.*$" "\\1" target "${target}")   # <path with spaces>
+        string(REGEX REPLACE "[ \t].*$" "" target "${target}")           # drop a "title"
+        string(REGEX REPLACE "#.*$" "" file_part "${target}")
+        if(file_part STREQUAL "" OR file_part MATCHES "^[A-Za-z][A-Za-z0-9+.-]*:")
+          continue()  # a pure #anchor, or a URL
+        endif()
+        string(REPLACE "%20" " " file_part "${file_part}")
+        if(file_part MATCHES "^/")
+          set(resolved "${SOURCE}${file_part}")
+        else()
+          set(resolved "${dir}/${file_part}")
+        endif()
+        if(NOT EXISTS "${resolved}")
+          problem("${where}" "links to ${target}, which does not exist")
+        endif()
+      endforeach()
+    endif()
+  endforeach()
+endforeach()
+
+if(problem_count GREATER 0)
+  message(FATAL_ERROR "citation check: ${problem_count} problem(s) in ${scanned} files:\n${problems}")
+endif()
+message(STATUS "citation check: ${scanned} files, every citation resolves")
