@@ -1,5 +1,5 @@
 // Every number of the paper's Sec. VII this suite can recompute, pinned: the analytic bounds that
-// do follow from the equations (ERRATA.md's table) and the Sec. VII.D values that do not.
+// do follow from the equations (docs/errata.md, ERRATA 21) and the Sec. VII.D values that do not.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -23,7 +23,7 @@ struct F16 {
   Trim<double> trim = test::f16_trim();
   Trim<double> trim_attitude{V3(500, 20, 2), V3::Zero()};
   DesignWeightsd w = test::paper_weights();
-  Normalizationd n = Normalizationd::create(body, 500.0).value;
+  Normalizationd n = Normalizationd::create(body, 500.0).value();
   MassPropertiesd nb = n.normalize(body);
 };
 }  // namespace
@@ -61,7 +61,7 @@ TEST_CASE("ERRATA table: Lynx hover Eq. (53) 0.8165 / 14.038 and corrected Eq. (
   const auto lynx = test::lynx();
   const auto w = test::paper_weights();
   // Any reference speed: the normalized bounds do not depend on it (m̄ = 1, ‖Ī_M‖ = 1).
-  const auto nl = Normalizationd::create(lynx, 715.0).value.normalize(lynx);
+  const auto nl = Normalizationd::create(lynx, 715.0).value().normalize(lynx);
   const double ce = HoverAttitudeLoop<double>::c_omega_eps_bound(w);
   CHECK(matches_significant_digits(HoverVelocityLoop<double>::c_sigma_bound(nl, w), 0.8165, 4));
   CHECK(matches_significant_digits(HoverVelocityLoop<double>::c_sigma_bound(lynx, w), 14.038, 5));
@@ -76,18 +76,18 @@ TEST_CASE("Paper inconsistency, Sec. VII.D: J reproduces (0.0454, 0.0437) but la
   CHECK(matches_significant_digits(std::hypot(0.0356, 0.0281), 0.0454, 3));
   CHECK(matches_significant_digits(std::hypot(0.0379, 0.0217), 0.0437, 3));
   // ...but the literal normalized M of Eq. (28) at those gains is positive definite in part:
-  const auto mode = VelocityBodyRateModed::create(f.nb, nt, f.w, {0.0356, 0.0281, 0}).value;
+  const auto mode = VelocityBodyRateModed::create(f.nb, nt, f.w, {0.0356, 0.0281, 0}).value();
   const double lmax_bar = mode.certificate().lambda_max;
   CHECK(matches_significant_digits(lmax_bar, 0.2674, 4));
   CHECK(lmax_bar > 0);  // the paper prints −11.78
   // because C̄σ = 0.0356 is far below Eq. (30a)'s 0.8165, M11 > 0:
   CHECK(mode.schur_test().lambda_max_leading > 0);
   // The minimum-energy point (0.0379, 0.0217) is not negative definite either.
-  const auto min_energy = VelocityBodyRateModed::create(f.nb, nt, f.w, {0.0379, 0.0217, 0}).value;
+  const auto min_energy = VelocityBodyRateModed::create(f.nb, nt, f.w, {0.0379, 0.0217, 0}).value();
   CHECK(min_energy.certificate().lambda_max > 0);
   // In physical units, through Eq. (58), the printed gains give λmax = +1.07e7.
   const auto g = f.n.to_physical(ControlGains<double>{0.0356, 0.0281, 0});
-  const auto phys = VelocityBodyRateModed::create(f.body, f.trim, f.w, g).value;
+  const auto phys = VelocityBodyRateModed::create(f.body, f.trim, f.w, g).value();
   CHECK(matches_significant_digits(phys.certificate().lambda_max, 1.07e7, 3));
   // And Eq. (30b) in physical units needs Cω > 4.4e5 ft·lb·s however large Cσ is.
   CHECK(matches_significant_digits(VelocityBodyRateModed::c_omega_bound(f.body, f.trim, f.w, 1e15), 4.4e5, 2));

@@ -30,7 +30,7 @@ ControlGains<double> gains_at(const test::Problem<double>& p, double factor) {
 Mode make(const test::Problem<double>& p, const ControlGains<double>& g) {
   const auto r = Mode::create(p.body, p.trim, p.weights, g);
   REQUIRE(r.ok());
-  return r.value;
+  return r.value();
 }
 
 // Independent log-uniform magnitudes for σ and ω, a uniform random attitude; each block is
@@ -45,7 +45,7 @@ State random_state(test::Random& rng, double velocity_scale, double rate_scale) 
     V3 axis = rng.vector3<double>(1).normalized();
     q << std::cos(angle / 2), std::sin(angle / 2) * axis;
   }
-  State x = make_attitude_state(s, q, w);
+  State x = attitude_state(Deviation<double>{s, w, q});
   if (s.isZero(0) && w.isZero(0) && q.tail<3>().isZero(0)) x(0) = velocity_scale;
   return x;
 }
@@ -227,13 +227,13 @@ TEST_CASE("Gains well below the Eq. (43) bounds: states where the HJPDI is >= 0 
     const auto good = gains_at(p, 1.5);
     // Cσ at half its bound: a pure velocity error.
     const Mode low_sigma = make(p, {0.5 * Mode::c_sigma_bound(p.body, p.weights), good.c_omega, good.c_omega_eps});
-    CHECK(low_sigma.hjpdi(
-              make_attitude_state(V3(c.velocity_scale, 0, 0), identity_quaternion<double>(), V3(V3::Zero()))) > 0);
+    CHECK(low_sigma.hjpdi(attitude_state(
+              Deviation<double>{V3(c.velocity_scale, 0, 0), V3(V3::Zero()), identity_quaternion<double>()})) > 0);
     // Cωε at half its bound: a pure attitude error of 90° at rest.
     const Mode low_eps = make(p, {good.c_sigma, good.c_omega, 0.5 * Mode::c_omega_eps_bound(p.weights)});
     Quaternion<double> q;
     q << std::cos(pi / 4), std::sin(pi / 4), 0, 0;
-    CHECK(low_eps.hjpdi(make_attitude_state(V3::Zero().eval(), q, V3::Zero().eval())) > 0);
+    CHECK(low_eps.hjpdi(attitude_state(Deviation<double>{V3::Zero().eval(), V3::Zero().eval(), q})) > 0);
     CHECK(low_eps.certificate().lambda_max > 0);
   }
 }
@@ -257,7 +257,8 @@ TEST_CASE("Certificate covers (sigma, eps, omega) != 0: at eta = -1 (same attitu
   // q and −q are the same attitude; E = 4Cη there and the state is a closed-loop equilibrium, so
   // the HJPDI cannot be strictly negative. Documented limit of the quaternion formulation.
   const Mode mode = make(f16_problem(), gains_at(f16_problem(), 1.1));
-  const State x = make_attitude_state(V3::Zero().eval(), Quaternion<double>(-1, 0, 0, 0), V3::Zero().eval());
+  const State x =
+      attitude_state(Deviation<double>{V3::Zero().eval(), V3::Zero().eval(), Quaternion<double>(-1, 0, 0, 0)});
   CHECK(mode.hjpdi(x) == 0);
   CHECK(mode.control(x).isZero(0));
   CHECK(mode.lyapunov(x) == Approx(4 * mode.c_eta()).epsilon(1e-15));
@@ -280,27 +281,28 @@ TEST_CASE("Lemma 1 dissipation identity for the attitude mode") {
 
 TEST_CASE("Mode 2 needs Omega0 = 0 and positive gains") {
   const auto p = f16_problem();
-  CHECK(Mode::create(p.body, test::f16_trim(), p.weights, {1, 1, 1}).status == Status::trim_body_rate_not_zero);
-  CHECK(Mode::create(p.body, p.trim, p.weights, {1, 1, 0}).status == Status::non_positive_gain);
+  CHECK(Mode::create(p.body, test::f16_trim(), p.weights, {1, 1, 1}).status() == Status::trim_body_rate_not_zero);
+  CHECK(Mode::create(p.body, p.trim, p.weights, {1, 1, 0}).status() == Status::non_positive_gain);
   auto w = p.weights;
   w.rho_u = 3;
-  CHECK(Mode::create(p.body, p.trim, w, {1, 1, 1}).status == Status::gamma_not_above_rho_u);
+  CHECK(Mode::create(p.body, p.trim, w, {1, 1, 1}).status() == Status::gamma_not_above_rho_u);
 }
 
 TEMPLATE_TEST_CASE("Mode 2 in float and double: bounds certify", "", float, double) {
   using S = TestType;
   const auto body = test::f16<S>();
   const Trim<S> trim{Vector3<S>(S(500), S(20), S(2)), Vector3<S>::Zero()};
-  const auto n = Normalization<S>::create(body, S(500)).value;
+  const auto n = Normalization<S>::create(body, S(500)).value();
   const auto w = test::paper_weights<S>();
   const auto nb = n.normalize(body);
   const auto nt = n.normalize(trim);
   const S cs = S(1.01) * VelocityAttitudeMode<S>::c_sigma_bound(nb, w);
   const S ce = S(1.01) * VelocityAttitudeMode<S>::c_omega_eps_bound(w);
   const S cw = S(1.01) * VelocityAttitudeMode<S>::c_omega_bound(nb, nt, w, cs, ce);
-  const auto mode = VelocityAttitudeMode<S>::create(nb, nt, w, {cs, cw, ce}).value;
+  const auto mode = VelocityAttitudeMode<S>::create(nb, nt, w, {cs, cw, ce}).value();
   CHECK(mode.certificate().lambda_max < S(0));
   const auto q = quaternion_from_euler(Euler321<S>{S(0.5), S(0.2), S(-0.4)});
-  const auto x = make_attitude_state(Vector3<S>(S(0.1), S(0), S(-0.05)), q, Vector3<S>(S(0.01), S(0.02), S(0)));
+  const auto x =
+      attitude_state(Deviation<S>{Vector3<S>(S(0.1), S(0), S(-0.05)), Vector3<S>(S(0.01), S(0.02), S(0)), q});
   CHECK(mode.hjpdi(x) < S(0));
 }

@@ -27,7 +27,7 @@ ControlGains<double> gains_at(const test::Problem<double>& p, double factor) {
 Mode make(const test::Problem<double>& p, const ControlGains<double>& g) {
   const auto r = Mode::create(p.body, p.trim, p.weights, g);
   REQUIRE(r.ok());
-  return r.value;
+  return r.value();
 }
 
 // σ and ω of independent, log-uniform magnitudes (sometimes zero) in the problem's units.
@@ -222,7 +222,7 @@ TEST_CASE(
       const double de_dt = p.dot(mode.dynamics(x, mode.control(x), Mode::Disturbance::Zero()));
       const double bound =
           -0.5 * p.dot((g * g.transpose() / (w.gamma * w.gamma) + g * g.transpose() / (w.rho_u * w.rho_u)) * p) -
-          0.5 * mode.performance_squared(x);
+          0.5 * mode.performance(x).squared();
       CHECK(de_dt < bound);
       CHECK(de_dt < 0);
     }
@@ -232,16 +232,16 @@ TEST_CASE(
 TEST_CASE("Mode 1 refuses gamma <= rho_u, non-positive gains and a NaN trim") {
   auto p = f16_problem();
   CHECK(Mode::create(p.body, p.trim, p.weights, {1, 1, 0}).ok());
-  CHECK(Mode::create(p.body, p.trim, p.weights, {0, 1, 0}).status == Status::non_positive_gain);
-  CHECK(Mode::create(p.body, p.trim, p.weights, {1, -1, 0}).status == Status::non_positive_gain);
-  CHECK(Mode::create(p.body, p.trim, p.weights, {std::nan(""), 1, 0}).status == Status::non_finite_input);
+  CHECK(Mode::create(p.body, p.trim, p.weights, {0, 1, 0}).status() == Status::non_positive_gain);
+  CHECK(Mode::create(p.body, p.trim, p.weights, {1, -1, 0}).status() == Status::non_positive_gain);
+  CHECK(Mode::create(p.body, p.trim, p.weights, {std::nan(""), 1, 0}).status() == Status::non_finite_input);
   auto w = p.weights;
   w.gamma = 1;
-  CHECK(Mode::create(p.body, p.trim, w, {1, 1, 0}).status == Status::gamma_not_above_rho_u);
+  CHECK(Mode::create(p.body, p.trim, w, {1, 1, 0}).status() == Status::gamma_not_above_rho_u);
   CHECK(std::isinf(Mode::c_sigma_bound(p.body, w)));
   auto t = p.trim;
   t.velocity(1) = std::nan("");
-  CHECK(Mode::create(p.body, t, p.weights, {1, 1, 0}).status == Status::non_finite_input);
+  CHECK(Mode::create(p.body, t, p.weights, {1, 1, 0}).status() == Status::non_finite_input);
   // Below the Cσ bound no Cω can make M ≺ 0: Eq. (30b) reports +∞.
   CHECK(std::isinf(Mode::c_omega_bound(p.body, p.trim, p.weights, 0.5 * Mode::c_sigma_bound(p.body, p.weights))));
 }
@@ -250,14 +250,14 @@ TEMPLATE_TEST_CASE("Mode 1 in float and double: bounds certify, law matches", ""
   using S = TestType;
   const auto body = test::f16<S>();
   const auto trim = test::f16_trim<S>();
-  const auto n = Normalization<S>::create(body, S(500)).value;
+  const auto n = Normalization<S>::create(body, S(500)).value();
   const auto nb = n.normalize(body);
   const auto nt = n.normalize(trim);
   const auto w = test::paper_weights<S>();
   const S cs = S(1.01) * VelocityBodyRateMode<S>::c_sigma_bound(nb, w);
   const S cw = S(1.01) * VelocityBodyRateMode<S>::c_omega_bound(nb, nt, w, cs);
   CHECK(double(cs) == Approx(1.01 * 0.816497).epsilon(1e-5));
-  const auto mode = VelocityBodyRateMode<S>::create(nb, nt, w, {cs, cw, S(0)}).value;
+  const auto mode = VelocityBodyRateMode<S>::create(nb, nt, w, {cs, cw, S(0)}).value();
   CHECK(mode.certificate().lambda_max < S(0));
   const Vector6<S> x = (Vector6<S>() << S(0.1), S(-0.2), S(0.05), S(0.01), S(0.02), S(-0.03)).finished();
   CHECK(mode.hjpdi(x) < S(0));

@@ -5,4 +5,8 @@ nlhinf_add_catch_test(core_tests SOURCES
   rigid_body.test.cpp
   attitude.test.cpp
   weights.test.cpp
-  certificate.test.cpp)
+  certificate.test.cpp
+  matrix_exponential.test.cpp
+  result.test.cpp
+  constants.test.cpp
+  gains.test.cpp)

@@ -135,12 +135,14 @@ TEST_CASE("A drifted quaternion is re-normalized, a zero or NaN quaternion is re
   const Q4 drifted = 1.003 * quaternion_from_euler(Euler321<double>{0.1, 0.2, 0.3});
   const auto r = normalize_quaternion(drifted);
   REQUIRE(r.ok());
-  CHECK(std::abs(r.value.norm() - 1) < 1e-15);
-  CHECK((r.value - drifted / 1.003).norm() < 1e-15);
-  CHECK(normalize_quaternion(Q4(Q4::Zero())).status == Status::zero_quaternion);
-  CHECK(normalize_quaternion(Q4(std::nan(""), 0, 0, 0)).status == Status::zero_quaternion);
-  CHECK(normalize_quaternion(Q4(0, HUGE_VAL, 0, 0)).status == Status::zero_quaternion);
-  CHECK(normalize_quaternion(Q4(Q4::Zero())).value == identity_quaternion<double>());
+  CHECK(std::abs(r.value().norm() - 1) < 1e-15);
+  CHECK((r.value() - drifted / 1.003).norm() < 1e-15);
+  CHECK(normalize_quaternion(Q4(Q4::Zero())).status() == Status::zero_quaternion);
+  CHECK(normalize_quaternion(Q4(std::nan(""), 0, 0, 0)).status() == Status::zero_quaternion);
+  CHECK(normalize_quaternion(Q4(0, HUGE_VAL, 0, 0)).status() == Status::zero_quaternion);
+  // A refusal holds no quaternion at all (value() of a failed Result stops the program).
+  CHECK_FALSE(normalize_quaternion(Q4(Q4::Zero())).ok());
+  CHECK_FALSE(normalize_quaternion(Q4(Q4::Zero())));
 }
 
 TEMPLATE_TEST_CASE("Attitude functions in float agree with double", "", float, double) {

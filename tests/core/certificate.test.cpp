@@ -2,6 +2,8 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "nlhinf/core/certificate.hpp"
 #include "support/test_support.hpp"
@@ -131,4 +133,37 @@ TEST_CASE("Jacobi eigenvalues: diagonal input is returned sorted and exact, NaN 
   CHECK(std::isnan(detail::largest_eigenvalue(bad)));
   bad(2, 4) = bad(4, 2) = HUGE_VAL;
   CHECK(std::isnan(detail::largest_eigenvalue(bad)));
+}
+
+TEST_CASE(
+    "CertificateGroups: lambda_max is the largest group, NaN if any group is NaN, add stores value and gradient") {
+  CertificateGroups<double> g;
+  CHECK(g.count == 0);
+  CHECK(g.lambda_max() == -std::numeric_limits<double>::infinity());  // the max of nothing
+  g.add(-3.0, 1.0, 2.0, 3.0);
+  g.add(-1.0, -4.0, 0.0, 0.5, false);
+  g.add(-2.0, 0.0, 0.0, 0.0);
+  CHECK(g.count == 3);
+  CHECK(g.lambda_max() == -1.0);
+  CHECK(g.value[0] == -3.0);
+  CHECK(g.gradient[0][0] == 1.0);
+  CHECK(g.gradient[0][1] == 2.0);
+  CHECK(g.gradient[0][2] == 3.0);
+  CHECK(g.gradient[1][0] == -4.0);
+  CHECK(g.gradient[1][2] == 0.5);
+  CHECK(g.simple[0]);
+  CHECK_FALSE(g.simple[1]);
+  CHECK(g.simple[2]);
+  // NaN wins wherever it is (a certificate of a NaN matrix certifies nothing).
+  CertificateGroups<double> nan_last;
+  nan_last.add(5.0, 0, 0, 0);
+  nan_last.add(std::nan(""), 0, 0, 0);
+  CHECK(std::isnan(nan_last.lambda_max()));
+  CertificateGroups<double> nan_first;
+  nan_first.add(std::nan(""), 0, 0, 0);
+  nan_first.add(5.0, 0, 0, 0);
+  CHECK(std::isnan(nan_first.lambda_max()));
+  CertificateGroups<float> f;
+  f.add(-0.5f, 0, 0, 0);
+  CHECK(f.lambda_max() == -0.5f);
 }

@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "nlhinf/core/weights.hpp"
@@ -36,4 +37,29 @@ TEST_CASE("HJPDI coefficient (1/gamma^2 - 1/rho_u^2) and bound factor gamma^2 rh
   CHECK(w.bound_factor() == Approx(4.0 / 3.0).epsilon(1e-15));
   const DesignWeightsd v{3, 1, 1, 1, 1.5};
   CHECK(v.bound_factor() == Approx(9 * 2.25 / (9 - 2.25)).epsilon(1e-14));
+}
+
+TEST_CASE(
+    "validate_weight: every weight finite and positive, validate checks gamma, rho_sigma, rho_omega, rho_eta, rho_u in "
+    "order") {
+  CHECK(validate_weight(1.0) == Status::ok);
+  CHECK(validate_weight(1e-300) == Status::ok);
+  CHECK(validate_weight(0.0) == Status::non_positive_weight);
+  CHECK(validate_weight(-0.0) == Status::non_positive_weight);
+  CHECK(validate_weight(-2.0) == Status::non_positive_weight);
+  CHECK(validate_weight(std::nan("")) == Status::non_finite_input);
+  CHECK(validate_weight(HUGE_VAL) == Status::non_finite_input);
+  CHECK(validate_weight(-HUGE_VAL) == Status::non_finite_input);
+  CHECK(validate_weight(0.5f) == Status::ok);
+  CHECK(validate_weight(std::numeric_limits<float>::infinity()) == Status::non_finite_input);
+  // Order: the first bad weight decides, a NaN found before a non-positive one is reported first.
+  CHECK(validate(DesignWeightsd{2, std::nan(""), 0, 1, 1}) == Status::non_finite_input);
+  CHECK(validate(DesignWeightsd{2, 0, std::nan(""), 1, 1}) == Status::non_positive_weight);
+  CHECK(validate(DesignWeightsd{2, 1, 1, -1, std::nan("")}) == Status::non_positive_weight);
+  CHECK(validate(DesignWeightsd{2, 1, 1, 1, std::nan("")}) == Status::non_finite_input);
+  // γ > ρu is checked only once every weight is valid.
+  CHECK(validate(DesignWeightsd{0.5, 1, 1, 1, -1}) == Status::non_positive_weight);
+  CHECK(validate(DesignWeightsd{0.5, 1, 1, 1, 1}) == Status::gamma_not_above_rho_u);
+  CHECK(validate(DesignWeightsd{1.0000001, 1, 1, 1, 1}) == Status::ok);
+  CHECK(validate(DesignWeightsf{2, 1, 1, 1, 1}) == Status::ok);
 }

@@ -1,5 +1,6 @@
 # Tests of include/nlhinf/gust: the Dryden and Gauss–Markov gust models, Philox random streams,
-# the matrix exponential, Eq. (56). Random123 (librandom123-dev) is the reference Philox here only.
+# Eq. (56) (the matrix exponential they use is tested in tests/core). Random123 (librandom123-dev)
+# is the reference Philox here only.
 find_path(NLHINF_RANDOM123_INCLUDE_DIR Random123/philox.h)
 if(NOT NLHINF_RANDOM123_INCLUDE_DIR)
   message(FATAL_ERROR "tests/gust need Random123 (Debian: apt-get install librandom123-dev) as the reference Philox")
@@ -8,7 +9,6 @@ endif()
 # Analytic and exact checks: cheap in any build.
 nlhinf_add_catch_test(gust_tests SOURCES
   philox.test.cpp
-  matrix_exponential.test.cpp
   dryden.test.cpp
   gauss_markov.test.cpp
   held_noise.test.cpp

@@ -21,7 +21,7 @@ namespace {
 Filter make(const DrydenParameters<double>& p, double dt = 0.01) {
   const Result<Filter> r = Filter::create(p, dt);
   REQUIRE(r.ok());
-  return r.value;
+  return r.value();
 }
 constexpr double scale_lengths[3] = {100.0, 500.0, 1750.0};
 const char* const channel_names[6] = {"u", "v", "w", "p", "q", "r"};
@@ -33,7 +33,7 @@ TEST_CASE("Dryden create() refuses V = 0 (hover, ERRATA 13) and every other inva
   auto with = [&](auto change) {
     DrydenParameters<double> p = good;
     change(p);
-    return Filter::create(p, 0.01).status;
+    return Filter::create(p, 0.01).status();
   };
   CHECK(with([](auto& p) { p.speed = 0; }) == Status::non_positive_speed);
   CHECK(with([](auto& p) { p.speed = -100; }) == Status::non_positive_speed);
@@ -43,8 +43,8 @@ TEST_CASE("Dryden create() refuses V = 0 (hover, ERRATA 13) and every other inva
   CHECK(with([](auto& p) { p.speed = std::numeric_limits<double>::quiet_NaN(); }) == Status::non_finite_input);
   CHECK(with([](auto& p) { p.intensity = thunderstorm_intensity(-5.0, UnitSystem::imperial); }) ==
         Status::non_finite_input);  // Eq. (55) at L < 0 is NaN
-  CHECK(Filter::create(good, 0.0).status == Status::non_positive_sample_time);
-  CHECK(Filter::create(good, std::numeric_limits<double>::infinity()).status == Status::non_finite_input);
+  CHECK(Filter::create(good, 0.0).status() == Status::non_positive_sample_time);
+  CHECK(Filter::create(good, std::numeric_limits<double>::infinity()).status() == Status::non_finite_input);
   // σ_w = 0 is a valid, silent gust field.
   CHECK(with([](auto& p) { p.intensity = 0; }) == Status::ok);
   CHECK(std::string(describe(Status::non_positive_speed)).find("Gauss-Markov") != std::string::npos);
@@ -256,12 +256,12 @@ TEST_CASE("DrydenFilter<float> builds and steps like the double filter to float 
   REQUIRE(rf.ok());
   const Filter fd = make(pd);
   // Φ entries are ≤ 1 and Γ is computed by the same exponential: float ε·(s + 18) ≈ 3e-6 relative.
-  CHECK((rf.value.phi().cast<double>() - fd.phi()).norm() < 1e-5 * fd.phi().norm());
-  CHECK((rf.value.gamma().cast<double>() - fd.gamma()).norm() < 1e-5 * fd.gamma().norm());
-  CHECK(DrydenFilter<float>::create(DrydenParameters<float>{0.0f, 1750.0f, 21.0f, 30.0f}, 0.01f).status ==
+  CHECK((rf.value().phi().cast<double>() - fd.phi()).norm() < 1e-5 * fd.phi().norm());
+  CHECK((rf.value().gamma().cast<double>() - fd.gamma()).norm() < 1e-5 * fd.gamma().norm());
+  CHECK(DrydenFilter<float>::create(DrydenParameters<float>{0.0f, 1750.0f, 21.0f, 30.0f}, 0.01f).status() ==
         Status::non_positive_speed);
   DrydenFilter<float>::State x = DrydenFilter<float>::State::Zero();
-  for (int k = 0; k < 100; ++k) x = rf.value.step(x, DrydenFilter<float>::Noise::Constant(1.0f));
-  CHECK(rf.value.output(x).allFinite());
-  CHECK(rf.value.derivative(x, DrydenFilter<float>::Noise::Zero()).allFinite());
+  for (int k = 0; k < 100; ++k) x = rf.value().step(x, DrydenFilter<float>::Noise::Constant(1.0f));
+  CHECK(rf.value().output(x).allFinite());
+  CHECK(rf.value().derivative(x, DrydenFilter<float>::Noise::Zero()).allFinite());
 }

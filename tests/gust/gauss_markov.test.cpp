@@ -26,14 +26,14 @@ TEST_CASE("Gauss-Markov create() refuses negative intensities, non-positive corr
   CHECK(Filter::create(good, 0.01).ok());
   GaussMarkovParameters<double> p = good;
   p.intensity(4) = -1e-3;
-  CHECK(Filter::create(p, 0.01).status == Status::negative_intensity);
+  CHECK(Filter::create(p, 0.01).status() == Status::negative_intensity);
   p = good;
   p.correlation_time(2) = 0;
-  CHECK(Filter::create(p, 0.01).status == Status::non_positive_correlation_time);
+  CHECK(Filter::create(p, 0.01).status() == Status::non_positive_correlation_time);
   p = good;
   p.correlation_time(0) = std::numeric_limits<double>::quiet_NaN();
-  CHECK(Filter::create(p, 0.01).status == Status::non_finite_input);
-  CHECK(Filter::create(good, -0.01).status == Status::non_positive_sample_time);
+  CHECK(Filter::create(p, 0.01).status() == Status::non_finite_input);
+  CHECK(Filter::create(good, -0.01).status() == Status::non_positive_sample_time);
   p = good;
   p.intensity.setZero();
   CHECK(Filter::create(p, 0.01).ok());  // a silent channel is valid
@@ -42,7 +42,7 @@ TEST_CASE("Gauss-Markov create() refuses negative intensities, non-positive corr
 TEST_CASE("Gauss-Markov: Phi = e^{-dt/tau}, Gamma = K tau (1 - e^{-dt/tau}), K = sigma sqrt(2/(pi tau))") {
   const GaussMarkovParameters<double> p = hover_parameters();
   for (const double dt : {0.005, 0.01, 0.02, 1.0}) {
-    const Filter f = Filter::create(p, dt).value;
+    const Filter f = Filter::create(p, dt).value();
     CHECK(f.noise_variance() == Approx(pi / dt).epsilon(1e-15));
     CHECK(f.sample_time() == dt);
     for (int i = 0; i < 6; ++i) {
@@ -62,7 +62,7 @@ TEST_CASE("Gauss-Markov stationary variance is sigma^2 (continuous) and sigma^2 
   // Continuous: A P + P Aᵀ + π B Bᵀ = 0 ⇒ P_ii = π K²τ/2 = σ_i². Held: AR(1) with
   // P = Γ²(π/Δt)/(1 − Φ²) = σ² tanh(x)/x, 1 − (Δt/τ)²/12 + …: 8e-6 at Δt = 0.01 s, τ = 1 s.
   const GaussMarkovParameters<double> p = hover_parameters();
-  const Filter f = Filter::create(p, 0.01).value;
+  const Filter f = Filter::create(p, 0.01).value();
   const Matrix6<double> q = pi * f.b() * f.b().transpose();
   const Matrix6<double> pc = continuous_lyapunov<6>(f.a(), q);
   const Matrix6<double> pd =
@@ -76,7 +76,7 @@ TEST_CASE("Gauss-Markov stationary variance is sigma^2 (continuous) and sigma^2 
 }
 
 TEST_CASE("Gauss-Markov: derivative, output and step are the diagonal system, float instantiation smoke") {
-  const Filter f = Filter::create(hover_parameters(), 0.01).value;
+  const Filter f = Filter::create(hover_parameters(), 0.01).value();
   Filter::State x;
   x << 1, -2, 3, -0.1, 0.2, -0.3;
   const Filter::Noise n = Filter::Noise::Constant(0.5);
@@ -88,6 +88,6 @@ TEST_CASE("Gauss-Markov: derivative, output and step are the diagonal system, fl
   pf.correlation_time = hover_parameters().correlation_time.cast<float>();
   const Result<GaussMarkovFilter<float>> ff = GaussMarkovFilter<float>::create(pf, 0.01f);
   REQUIRE(ff.ok());
-  CHECK((ff.value.phi().cast<double>() - f.phi()).norm() < 1e-6);
-  CHECK(ff.value.step(x.cast<float>(), n.cast<float>()).allFinite());
+  CHECK((ff.value().phi().cast<double>() - f.phi()).norm() < 1e-6);
+  CHECK(ff.value().step(x.cast<float>(), n.cast<float>()).allFinite());
 }

@@ -165,7 +165,7 @@ class Fingerprint {
 /// The bits of 1000 held-noise steps of the F-16 Dryden gusts (Lw = 1750 ft, Δt = 0.01 s,
 /// seed 1, run 0): the whole chain Philox → Box–Muller → Van Loan Φ, Γ → step → output.
 inline std::uint64_t dryden_fingerprint() {
-  const DrydenFilter<double> f = DrydenFilter<double>::create(f16_gust(1750), 0.01).value;
+  const DrydenFilter<double> f = DrydenFilter<double>::create(f16_gust(1750), 0.01).value();
   HeldNoiseSource<DrydenFilter<double>> noise(1, 0, f);
   DrydenFilter<double>::State x = DrydenFilter<double>::State::Zero();
   Fingerprint h;

@@ -18,12 +18,12 @@ GaussMarkovFilter<double> gauss_markov(double dt) {
   GaussMarkovParameters<double> p;
   p.intensity.setOnes();
   p.correlation_time.setOnes();
-  return GaussMarkovFilter<double>::create(p, dt).value;
+  return GaussMarkovFilter<double>::create(p, dt).value();
 }
 }  // namespace
 
 TEST_CASE("HeldNoiseSource: channel k is NormalStream(seed, run, k) scaled by sqrt(pi/dt), bit for bit") {
-  const DrydenFilter<double> f = DrydenFilter<double>::create(f16_gust(1750), 0.01).value;
+  const DrydenFilter<double> f = DrydenFilter<double>::create(f16_gust(1750), 0.01).value();
   HeldNoiseSource<DrydenFilter<double>> source(77, 4, f);
   CHECK(source.scale() == std::sqrt(pi / 0.01));
   NormalStream streams[4] = {NormalStream(77, 4, 0), NormalStream(77, 4, 1), NormalStream(77, 4, 2),
@@ -36,7 +36,7 @@ TEST_CASE("HeldNoiseSource: channel k is NormalStream(seed, run, k) scaled by sq
 }
 
 TEST_CASE("Noise streams are independent of how many channels are used (Dryden 4 vs Gauss-Markov 6)") {
-  const DrydenFilter<double> dryden = DrydenFilter<double>::create(f16_gust(500), 0.01).value;
+  const DrydenFilter<double> dryden = DrydenFilter<double>::create(f16_gust(500), 0.01).value();
   const GaussMarkovFilter<double> gm = gauss_markov(0.01);
   HeldNoiseSource<DrydenFilter<double>> four(3, 1, dryden);
   HeldNoiseSource<GaussMarkovFilter<double>> six(3, 1, gm);
@@ -74,7 +74,7 @@ TEST_CASE("HeldNoiseSource for a float filter rounds the double samples to float
   GaussMarkovParameters<float> p;
   p.intensity.setOnes();
   p.correlation_time.setOnes();
-  const GaussMarkovFilter<float> f = GaussMarkovFilter<float>::create(p, 0.01f).value;
+  const GaussMarkovFilter<float> f = GaussMarkovFilter<float>::create(p, 0.01f).value();
   HeldNoiseSource<GaussMarkovFilter<float>> source(1, 0, f);
   NormalStream s(1, 0, 0);
   const double scale = std::sqrt(double(f.noise_variance()));
@@ -86,10 +86,14 @@ TEST_CASE("Dryden gusts of a fixed seed are pinned bit for bit (same on gcc and 
   // The whole chain from seed to gust velocity uses IEEE +, −, ×, ÷ and sqrt only (no libm), so
   // every compiler and optimization level computes the same bits on a non-FMA target; the same
   // value is checked in the -O2 statistics TU.
+  // Re-pinned when Γ moved from the block exponential exp([[A, B], [0, 0]]Δt) to Δt φ1(AΔt) B
+  // (core/matrix_exponential.hpp): the new Φ and Γ of this filter differ from the old by at most
+  // 1 ulp per entry (2.2e-16 relative) and the 1000 gust outputs by at most 7.5e-13 ft/s of 64.5;
+  // the new bits are the same with gcc 12 and clang 14 at -O0 and -O2 (was 0x545c8f1a98f8cc27).
   const std::uint64_t h = dryden_fingerprint();
   if (fma_target) {
     WARN("FMA target: the pinned bits hold only with -ffp-contract=off; got " << h);
   } else {
-    CHECK(h == 0x545c8f1a98f8cc27ull);
+    CHECK(h == 0x1a3b6e90992d6c5cull);
   }
 }

@@ -77,7 +77,7 @@ BatchEstimate lagged_entry(const Run& r, int i) {
 Filter make(const DrydenParameters<double>& p, double dt) {
   const Result<Filter> r = Filter::create(p, dt);
   REQUIRE(r.ok());
-  return r.value;
+  return r.value();
 }
 
 /// The simulated variance of every channel is within 3 % of the continuous Lyapunov value.
@@ -251,7 +251,7 @@ TEST_CASE("Gauss-Markov simulated variance is sigma^2 and autocorrelation exp(-|
   p.intensity << 5.0, 4.0, 3.0, 0.05, 0.04, 0.03;
   p.correlation_time << 0.4, 0.3, 0.2, 0.1, 0.1, 0.05;
   const double dt = 0.01;
-  const GaussMarkovFilter<double> f = GaussMarkovFilter<double>::create(p, dt).value;
+  const GaussMarkovFilter<double> f = GaussMarkovFilter<double>::create(p, dt).value();
   std::printf("Gauss-Markov, dt = 0.01 s, 2e6 steps: variance/sigma^2 and R(lag)/R(0) vs exp(-lag/tau):\n");
   for (const int lag : {5, 20, 40}) {
     const Run run = simulate(f, 606 + std::uint64_t(lag), 2000000, 100, lag, 2000);
@@ -270,10 +270,11 @@ TEST_CASE("Gauss-Markov simulated variance is sigma^2 and autocorrelation exp(-|
 }
 
 TEST_CASE("Dryden gusts of a fixed seed have the same pinned bits in this -O2 TU as in the -O0 tests") {
+  // Re-pinned with the φ1 form of Γ: see the -O0 test in held_noise.test.cpp.
   const std::uint64_t h = dryden_fingerprint();
   if (fma_target) {
     WARN("FMA target: the pinned bits hold only with -ffp-contract=off; got " << h);
   } else {
-    CHECK(h == 0x545c8f1a98f8cc27ull);
+    CHECK(h == 0x1a3b6e90992d6c5cull);
   }
 }

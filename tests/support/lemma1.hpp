@@ -23,11 +23,12 @@ DissipationIdentity dissipation_identity(const Mode& mode, const typename Mode::
   const typename Mode::Control u = mode.control(x);
   const typename Mode::Disturbance d_star = g.transpose() * grad / (w.gamma * w.gamma);
   DissipationIdentity r;
-  r.lhs = grad.dot(mode.dynamics(x, u, d)) + 0.5 * (mode.performance_squared(x) + w.rho_u * w.rho_u * u.squaredNorm()) -
+  r.lhs = grad.dot(mode.dynamics(x, u, d)) +
+          0.5 * (mode.performance(x).squared() + w.rho_u * w.rho_u * u.squaredNorm()) -
           0.5 * w.gamma * w.gamma * d.squaredNorm();
   r.rhs = mode.hjpdi(x) - 0.5 * w.gamma * w.gamma * (d - d_star).squaredNorm();
   r.scale = std::abs(grad.dot(mode.drift(x))) + std::abs(grad.dot(g * u)) + std::abs(grad.dot(g * d)) +
-            mode.performance_squared(x) + w.rho_u * w.rho_u * u.squaredNorm() + w.gamma * w.gamma * d.squaredNorm();
+            mode.performance(x).squared() + w.rho_u * w.rho_u * u.squaredNorm() + w.gamma * w.gamma * d.squaredNorm();
   return r;
 }
 

@@ -20,7 +20,7 @@ MassProperties<Scalar> f16() {
   return MassProperties<Scalar>::create(
              Scalar(636.6),
              InertiaComponents<Scalar>{Scalar(9496), Scalar(55814), Scalar(63100), Scalar(0), Scalar(-982), Scalar(0)})
-      .value;
+      .value();
 }
 
 /// DRA Research Lynx ZD559 of Sec. VII (Fig. 7): 295.6 slug, Ixx 2041.1, Iyy 10 256.42,
@@ -30,7 +30,7 @@ MassProperties<Scalar> lynx() {
   return MassProperties<Scalar>::create(
              Scalar(295.6), InertiaComponents<Scalar>{Scalar(2041.1), Scalar(10256.42), Scalar(9005.61), Scalar(0),
                                                       Scalar(-1500.9), Scalar(0)})
-      .value;
+      .value();
 }
 
 /// The paper's F-16 trim: Σ0 = [500, 20, 2] ft/s, Ω0 = [0.1, 0.1, 0.1] rad/s.
@@ -57,7 +57,7 @@ struct Problem {
 /// The same problem in normalized units (Sec. VII.B) with reference speed `speed`.
 template <class Scalar>
 Problem<Scalar> normalized(const Problem<Scalar>& p, Scalar speed) {
-  const auto n = Normalization<Scalar>::create(p.body, speed).value;
+  const auto n = Normalization<Scalar>::create(p.body, speed).value();
   return Problem<Scalar>{n.normalize(p.body), n.normalize(p.trim), p.weights};
 }
 

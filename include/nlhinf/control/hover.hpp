@@ -1,69 +1,66 @@
 #pragma once
 /// @file
 /// Mode 3, nonlinear H∞ hovering control (Sec. VI): Σ0 = Ω0 = 0. The attitude loop (Eqs. 46-49)
-/// and the velocity loop (Eqs. 50-53) are designed and usable separately (the paper's Fig. 7 runs
-/// the velocity loop alone); HoverMode closes both on the full 6-DOF state.
+/// and the velocity loop (Eqs. 50-53) are designed and usable separately; HoverMode closes both on
+/// the full 6-DOF state, HoverVelocityOnlyMode (control/hover_velocity_only.hpp) the velocity loop
+/// alone (the paper's Fig. 7).
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "nlhinf/control/velocity_attitude.hpp"
-#include "nlhinf/core/attitude.hpp"
+#include "nlhinf/control/attitude_state.hpp"
+#include "nlhinf/control/gain_bounds.hpp"
+#include "nlhinf/control/mode.hpp"
 #include "nlhinf/core/certificate.hpp"
-#include "nlhinf/core/gains.hpp"
+#include "nlhinf/core/constants.hpp"
 #include "nlhinf/core/hjpdi.hpp"
-#include "nlhinf/core/mass_properties.hpp"
-#include "nlhinf/core/weights.hpp"
 
 namespace nlhinf {
 
 /// Hovering attitude loop, Sec. VI.A: state x = [ε; η; ω] ∈ R⁷ (Eq. 46a), control and
-/// disturbance the moments u_ω, d_ω. Uses Cω and Cωε (Cσ is ignored).
+/// disturbance the moments u_ω, d_ω. Uses Cω and Cωε (Cσ is not read).
 template <class Scalar>
-class HoverAttitudeLoop {
+class HoverAttitudeLoop : public ModeData<Scalar> {
  public:
   using State = Vector<Scalar, 7>;  ///< [ε; η; ω]
   using Control = Vector3<Scalar>;
   using Disturbance = Vector3<Scalar>;
   using InputMatrix = Matrix<Scalar, 7, 3>;
   using CertificateMatrix = Matrix6<Scalar>;  ///< on [ε; ω]
-
-  HoverAttitudeLoop() noexcept = default;
+  static constexpr GainSet gains_used{false, true, true};
 
   /// Validates the weights and Cω, Cωε > 0.
   [[nodiscard]] static Result<HoverAttitudeLoop> create(const MassProperties<Scalar>& body,
                                                         const DesignWeights<Scalar>& weights,
                                                         const ControlGains<Scalar>& gains) noexcept {
-    Result<HoverAttitudeLoop> r;
-    r.status = validate(weights);
-    if (r.status == Status::ok) r.status = detail::validate_positive_gains(gains.c_omega, gains.c_omega_eps, Scalar(1));
-    if (r.status != Status::ok) return r;
-    r.value.body_ = body;
-    r.value.weights_ = weights;
-    r.value.gains_ = gains;
-    return r;
+    Status s = validate(weights);
+    if (s == Status::ok) s = validate(gains, gains_used);
+    if (s != Status::ok) return s;
+    return HoverAttitudeLoop(body, Trim<Scalar>{}, weights, gains);
   }
 
   /// x = [ε; η; ω] from the quaternion q = [η; ε] and ω.
   [[nodiscard]] static State make_state(const Quaternion<Scalar>& q, const Vector3<Scalar>& omega) noexcept {
-    State x;  // segment assignments: see make_attitude_state
+    State x;  // segment assignments: see attitude_state
     x.template head<3>() = q.template tail<3>();
     x(3) = q(0);
     x.template tail<3>() = omega;
     return x;
   }
+  /// q = [η; ε] of x.
+  [[nodiscard]] static Quaternion<Scalar> attitude(const State& x) noexcept {
+    return Quaternion<Scalar>(x(3), x(0), x(1), x(2));
+  }
 
-  [[nodiscard]] const MassProperties<Scalar>& body() const noexcept { return body_; }
-  [[nodiscard]] const DesignWeights<Scalar>& weights() const noexcept { return weights_; }
-  [[nodiscard]] const ControlGains<Scalar>& gains() const noexcept { return gains_; }
   /// Cη of Eq. (41).
-  [[nodiscard]] Scalar c_eta() const noexcept { return attitude_gain_eta(gains_, weights_); }
+  [[nodiscard]] Scalar c_eta() const noexcept { return attitude_gain_eta(gains(), weights()); }
 
   /// Eq. (47): E = ½ Cω ωᵀI_M ω + Cωε ωᵀI_M ε + 2Cη(1 − η).
   [[nodiscard]] Scalar lyapunov(const State& x) const noexcept {
     const Vector3<Scalar> e = x.template head<3>(), w = x.template tail<3>();
-    const Vector3<Scalar> iw = body_.inertia() * w;
-    return Scalar(0.5) * gains_.c_omega * w.dot(iw) + gains_.c_omega_eps * iw.dot(e) +
+    const Vector3<Scalar> iw = body().inertia() * w;
+    return Scalar(0.5) * gains().c_omega * w.dot(iw) + gains().c_omega_eps * iw.dot(e) +
            Scalar(2) * c_eta() * (Scalar(1) - x(3));
   }
 
@@ -71,70 +68,65 @@ class HoverAttitudeLoop {
   [[nodiscard]] State lyapunov_gradient(const State& x) const noexcept {
     const Vector3<Scalar> e = x.template head<3>(), w = x.template tail<3>();
     State g;
-    g.template head<3>() = gains_.c_omega_eps * (body_.inertia() * w);
+    g.template head<3>() = gains().c_omega_eps * (body().inertia() * w);
     g(3) = -Scalar(2) * c_eta();
-    g.template tail<3>() = body_.inertia() * (gains_.c_omega * w + gains_.c_omega_eps * e);
+    g.template tail<3>() = body().inertia() * (gains().c_omega * w + gains().c_omega_eps * e);
     return g;
   }
 
   /// Eq. (48): u_ω = −(1/ρu²)(Cω ω + Cωε ε).
-  [[nodiscard]] Control control(const State& x) const noexcept {
-    return -(gains_.c_omega * x.template tail<3>() + gains_.c_omega_eps * x.template head<3>()) /
-           (weights_.rho_u * weights_.rho_u);
+  [[nodiscard]] EIGEN_ALWAYS_INLINE Control control(const State& x) const noexcept {
+    return -this->inverse_rho_u_squared() * (gains().c_omega * x.template tail<3>() + gains().c_omega_eps * x.template head<3>());
   }
 
-  /// h1ᵀh1 of Eq. (46b): ½ ρω ωᵀI_M ω + ρη D², D = 2 arccos|η|.
-  [[nodiscard]] Scalar performance_squared(const State& x) const noexcept {
-    const Vector3<Scalar> w = x.template tail<3>();
-    const Scalar d = geodesic_distance(Quaternion<Scalar>(x(3), x(0), x(1), x(2)));
-    return Scalar(0.5) * weights_.rho_omega * w.dot(body_.inertia() * w) + weights_.rho_eta * d * d;
-  }
-  [[nodiscard]] Scalar performance(const State& x) const noexcept {
-    using std::sqrt;
-    return sqrt(performance_squared(x));
+  /// h1ᵀh1 of Eq. (46b): ½ ρω ωᵀI_M ω (kinetic) + ρη D², D = 2 arccos|η| (attitude).
+  [[nodiscard]] EIGEN_ALWAYS_INLINE PerformanceParts<Scalar> performance(const State& x) const noexcept {
+    return {rate_performance(body(), weights(), Vector3<Scalar>(x.template tail<3>())),
+            attitude_performance(weights(), attitude(x))};
   }
 
-  /// f(x) of Eq. (46a): [½ηω + ½S(ε)ω; −½εᵀω; −I_M⁻¹S(ω)I_M ω].
-  [[nodiscard]] State drift(const State& x) const noexcept {
-    const Vector3<Scalar> w = x.template tail<3>();
-    const Quaternion<Scalar> dq = quaternion_rate(Quaternion<Scalar>(x(3), x(0), x(1), x(2)), w);  // Eq. (34)
-    State f;
-    f.template head<3>() = dq.template tail<3>();
-    f(3) = dq(0);
-    f.template tail<3>() = -body_.inertia_inverse() * cross(w, body_.inertia() * w);
-    return f;
-  }
+  /// f(x) of Eq. (46a): [½ηω + ½S(ε)ω; −½εᵀω; −I_M⁻¹S(ω)I_M ω] (Eq. 34, and Eq. 14 at hover).
+  [[nodiscard]] State drift(const State& x) const noexcept { return dynamics(x, Control::Zero(), Disturbance::Zero()); }
 
   /// g1 = g2 of Eq. (46a): [0; 0; I_M⁻¹].
   [[nodiscard]] InputMatrix input_matrix() const noexcept {
     InputMatrix g = InputMatrix::Zero();
-    g.template bottomRows<3>() = body_.inertia_inverse();
+    g.template bottomRows<3>() = body().inertia_inverse();
     return g;
   }
 
   /// Eq. (46a): dx/dt = f(x) + g1 d_ω + g2 u_ω.
   [[nodiscard]] State dynamics(const State& x, const Control& u, const Disturbance& d) const noexcept {
-    State dx = drift(x);
-    dx.template tail<3>() += body_.inertia_inverse() * (u + d);
+    const Vector3<Scalar> w = x.template tail<3>();
+    const Quaternion<Scalar> dq = quaternion_rate(attitude(x), w);  // Eq. (34)
+    const RigidBodyRates<Scalar> r =
+        perturbation_dynamics(body(), trim(), Vector3<Scalar>(Vector3<Scalar>::Zero()), w,
+                              Vector3<Scalar>(Vector3<Scalar>::Zero()), Vector3<Scalar>(u + d));
+    State dx;
+    dx.template head<3>() = dq.template tail<3>();
+    dx(3) = dq(0);
+    dx.template tail<3>() = r.body_rate;
     return dx;
   }
 
   /// Left-hand side of this loop's HJPDI (Eq. 5 with Eqs. 46, 47) at x.
   [[nodiscard]] Scalar hjpdi(const State& x) const noexcept {
     const InputMatrix g = input_matrix();
-    return hjpdi_left_hand_side<Scalar, 7, 3>(lyapunov_gradient(x), drift(x), g, g, performance_squared(x), weights_);
+    return hjpdi_left_hand_side<Scalar, 7, 3>(lyapunov_gradient(x), drift(x), g, g, performance(x).squared(),
+                                              weights());
   }
 
   /// diag(A22, A33) of Eq. (42) on [ε; ω]: the attitude part of Eq. (42), which Eq. (49) makes ≺ 0.
   [[nodiscard]] CertificateMatrix certificate_matrix() const noexcept {
-    const Scalar kappa = weights_.hjpdi_coefficient();
-    const Scalar pi = Scalar(3.14159265358979323846);
+    const Scalar kappa = weights().hjpdi_coefficient();
+    const Scalar pi = Constants<Scalar>::pi();
+    const ControlGains<Scalar>& g = gains();
     CertificateMatrix a = CertificateMatrix::Zero();
-    a.template topLeftCorner<3, 3>().diagonal().setConstant(
-        Scalar(0.5) * gains_.c_omega_eps * gains_.c_omega_eps * kappa + Scalar(0.5) * weights_.rho_eta * pi * pi);
+    a.template topLeftCorner<3, 3>().diagonal().setConstant(Scalar(0.5) * g.c_omega_eps * g.c_omega_eps * kappa +
+                                                            Scalar(0.5) * weights().rho_eta * pi * pi);
     a.template bottomRightCorner<3, 3>().diagonal().setConstant(
-        Scalar(0.5) * gains_.c_omega * gains_.c_omega * kappa +
-        (Scalar(1.5) * gains_.c_omega_eps + Scalar(0.25) * weights_.rho_omega) * body_.inertia_norm());
+        Scalar(0.5) * g.c_omega * g.c_omega * kappa +
+        (Scalar(1.5) * g.c_omega_eps + Scalar(0.25) * weights().rho_omega) * body().inertia_norm());
     return a;
   }
   /// λmax = max(A22, A33): both blocks are multiples of I3.
@@ -149,7 +141,7 @@ class HoverAttitudeLoop {
 
   /// Eq. (49), first part (= Eq. 43a): Cωε > sqrt(ρη π² ρu² γ² / (γ² − ρu²)).
   [[nodiscard]] static Scalar c_omega_eps_bound(const DesignWeights<Scalar>& w) noexcept {
-    return VelocityAttitudeMode<Scalar>::c_omega_eps_bound(w);
+    return attitude_gain_bound(w);
   }
 
   /// Eq. (49) corrected (ERRATA 4, ‖I_M‖ inside the root; Eq. 43c with Σ0 = 0):
@@ -161,74 +153,65 @@ class HoverAttitudeLoop {
     return sqrt(w.bound_factor() * (Scalar(3) * c_omega_eps + w.rho_omega / Scalar(2)) * body.inertia_norm());
   }
 
+  using ModeData<Scalar>::body;
+  using ModeData<Scalar>::trim;
+  using ModeData<Scalar>::weights;
+  using ModeData<Scalar>::gains;
+
  private:
-  MassProperties<Scalar> body_;
-  DesignWeights<Scalar> weights_;
-  ControlGains<Scalar> gains_;
+  using ModeData<Scalar>::ModeData;
 };
 
 /// Hovering velocity loop, Sec. VI.B: state σ, control and disturbance the forces u_σ, d_σ. The
 /// body rate ω enters the dynamics (Eq. 50a) as an external signal. Uses Cσ only.
 template <class Scalar>
-class HoverVelocityLoop {
+class HoverVelocityLoop : public ModeData<Scalar> {
  public:
   using State = Vector3<Scalar>;  ///< σ
   using Control = Vector3<Scalar>;
   using Disturbance = Vector3<Scalar>;
   using InputMatrix = Matrix3<Scalar>;
   using CertificateMatrix = Matrix3<Scalar>;
-
-  HoverVelocityLoop() noexcept = default;
+  static constexpr GainSet gains_used{true, false, false};
 
   /// Validates the weights and Cσ > 0.
   [[nodiscard]] static Result<HoverVelocityLoop> create(const MassProperties<Scalar>& body,
                                                         const DesignWeights<Scalar>& weights,
                                                         const ControlGains<Scalar>& gains) noexcept {
-    Result<HoverVelocityLoop> r;
-    r.status = validate(weights);
-    if (r.status == Status::ok) r.status = detail::validate_positive_gains(gains.c_sigma, Scalar(1), Scalar(1));
-    if (r.status != Status::ok) return r;
-    r.value.body_ = body;
-    r.value.weights_ = weights;
-    r.value.gains_ = gains;
-    return r;
+    Status s = validate(weights);
+    if (s == Status::ok) s = validate(gains, gains_used);
+    if (s != Status::ok) return s;
+    return HoverVelocityLoop(body, Trim<Scalar>{}, weights, gains);
   }
-
-  [[nodiscard]] const MassProperties<Scalar>& body() const noexcept { return body_; }
-  [[nodiscard]] const DesignWeights<Scalar>& weights() const noexcept { return weights_; }
-  [[nodiscard]] const ControlGains<Scalar>& gains() const noexcept { return gains_; }
 
   /// Eq. (51): E = ½ Cσ m_s σᵀσ.
   [[nodiscard]] Scalar lyapunov(const State& sigma) const noexcept {
-    return Scalar(0.5) * gains_.c_sigma * body_.mass() * sigma.squaredNorm();
+    return Scalar(0.5) * gains().c_sigma * body().mass() * sigma.squaredNorm();
   }
   /// ∂E/∂σ = Cσ m_s σ.
   [[nodiscard]] State lyapunov_gradient(const State& sigma) const noexcept {
-    return gains_.c_sigma * body_.mass() * sigma;
+    return gains().c_sigma * body().mass() * sigma;
   }
   /// Eq. (52) (ERRATA 2: ρ_v is ρu): u_σ = −(1/ρu²) Cσ σ.
-  [[nodiscard]] Control control(const State& sigma) const noexcept {
-    return -gains_.c_sigma * sigma / (weights_.rho_u * weights_.rho_u);
+  [[nodiscard]] EIGEN_ALWAYS_INLINE Control control(const State& sigma) const noexcept {
+    return -this->inverse_rho_u_squared() * gains().c_sigma * sigma;
   }
-  /// h1ᵀh1 of Eq. (50b): ½ ρσ m_s σᵀσ.
-  [[nodiscard]] Scalar performance_squared(const State& sigma) const noexcept {
-    return Scalar(0.5) * weights_.rho_sigma * body_.mass() * sigma.squaredNorm();
+  /// h1ᵀh1 of Eq. (50b) corrected (ERRATA 5: h1 = (½ ρσ m_s σᵀσ)^½): all of it kinetic.
+  [[nodiscard]] EIGEN_ALWAYS_INLINE PerformanceParts<Scalar> performance(const State& sigma) const noexcept {
+    return {velocity_performance(body(), weights(), sigma), Scalar(0)};
   }
-  /// h1 = (½ ρσ m_s σᵀσ)^½ (Eq. 50b corrected, ERRATA 5: the paper omits the square root).
-  [[nodiscard]] Scalar performance(const State& sigma) const noexcept {
-    using std::sqrt;
-    return sqrt(performance_squared(sigma));
-  }
-  /// f of Eq. (50a): −S(ω)σ, with ω the current body rate.
+  /// f of Eq. (50a): −S(ω)σ, with ω the current body rate (Eq. 14 at hover).
   [[nodiscard]] State drift(const State& sigma, const Vector3<Scalar>& omega) const noexcept {
-    return -cross(omega, sigma);
+    return dynamics(sigma, omega, Control::Zero(), Disturbance::Zero());
   }
   /// g1 = g2 = m_s⁻¹ I3 (Eq. 50a).
-  [[nodiscard]] InputMatrix input_matrix() const noexcept { return InputMatrix::Identity() / body_.mass(); }
+  [[nodiscard]] InputMatrix input_matrix() const noexcept { return InputMatrix::Identity() / body().mass(); }
   /// Eq. (50a): dσ/dt = −S(ω)σ + m_s⁻¹ d_σ + m_s⁻¹ u_σ.
   [[nodiscard]] State dynamics(const State& sigma, const Vector3<Scalar>& omega, const Control& u,
                                const Disturbance& d) const noexcept {
-    return drift(sigma, omega) + (u + d) / body_.mass();
+    return perturbation_dynamics(body(), trim(), sigma, omega, Vector3<Scalar>(u + d),
+                                 Vector3<Scalar>(Vector3<Scalar>::Zero()))
+        .velocity;
   }
 
   /// Left-hand side of this loop's HJPDI (Eq. 5 with Eqs. 50, 51) at σ, for body rate ω; the
@@ -236,13 +219,13 @@ class HoverVelocityLoop {
   [[nodiscard]] Scalar hjpdi(const State& sigma, const Vector3<Scalar>& omega) const noexcept {
     const InputMatrix g = input_matrix();
     return hjpdi_left_hand_side<Scalar, 3, 3>(lyapunov_gradient(sigma), drift(sigma, omega), g, g,
-                                              performance_squared(sigma), weights_);
+                                              performance(sigma).squared(), weights());
   }
 
   /// The loop's certificate: [½(γ⁻² − ρu⁻²)Cσ² + ¼ m_s ρσ] I3 (A11 of Eq. 42); the HJPDI equals σᵀ M σ.
   [[nodiscard]] CertificateMatrix certificate_matrix() const noexcept {
-    return (Scalar(0.5) * weights_.hjpdi_coefficient() * gains_.c_sigma * gains_.c_sigma +
-            Scalar(0.25) * body_.mass() * weights_.rho_sigma) *
+    return (Scalar(0.5) * weights().hjpdi_coefficient() * gains().c_sigma * gains().c_sigma +
+            Scalar(0.25) * body().mass() * weights().rho_sigma) *
            CertificateMatrix::Identity();
   }
   /// λmax: the matrix is a multiple of I3.
@@ -251,16 +234,45 @@ class HoverVelocityLoop {
     return Certificate<Scalar, 3>{a, a(0, 0)};
   }
 
+  /// λmax as its one group: a = ¼ m_s ρσ − k Cσ², k = ½(ρu⁻² − γ⁻²), with ∂a/∂Cσ = −2k Cσ.
+  [[nodiscard]] CertificateGroups<Scalar> certificate_groups() const noexcept {
+    CertificateGroups<Scalar> g;
+    const Scalar k = Scalar(-0.5) * weights().hjpdi_coefficient();
+    const Scalar cs = gains().c_sigma;
+    g.add(Scalar(0.25) * body().mass() * weights().rho_sigma - k * cs * cs, Scalar(-2) * k * cs, Scalar(0), Scalar(0));
+    return g;
+  }
+
   /// Eq. (53): Cσ > sqrt(m_s ρσ ρu² γ² / (2(γ² − ρu²))).
   [[nodiscard]] static Scalar c_sigma_bound(const MassProperties<Scalar>& body,
                                             const DesignWeights<Scalar>& w) noexcept {
-    return VelocityAttitudeMode<Scalar>::c_sigma_bound(body, w);
+    return velocity_gain_bound(body, w);
   }
 
+  using ModeData<Scalar>::body;
+  using ModeData<Scalar>::trim;
+  using ModeData<Scalar>::weights;
+  using ModeData<Scalar>::gains;
+
  private:
-  MassProperties<Scalar> body_;
-  DesignWeights<Scalar> weights_;
-  ControlGains<Scalar> gains_;
+  using ModeData<Scalar>::ModeData;
+};
+
+template <class Scalar>
+class HoverMode;
+
+template <class Scalar>
+struct ModeProperties<HoverMode<Scalar>> {
+  static constexpr const char* name = "hover";
+  static constexpr const char* law = "Eqs. (52) and (48)";
+  static constexpr const char* certificate_name = "A of Eq. (42) with Sigma0 = 0";
+  static constexpr bool has_attitude = true;
+  static constexpr bool has_lyapunov = true;
+  static constexpr bool has_certificate = true;
+  static constexpr GainSet gains{true, true, true};
+  static constexpr TrimRequirement trim = TrimRequirement::hover;
+  static constexpr int state_size = 10;
+  static constexpr int certificate_size = 9;
 };
 
 /// Both hover loops closed on the full 6-DOF state x = [σ; ε; η; ω] (layout of Eq. 35, Σ0 = Ω0 = 0).
@@ -268,27 +280,32 @@ class HoverVelocityLoop {
 template <class Scalar>
 class HoverMode {
  public:
+  using Properties = ModeProperties<HoverMode>;
   using State = Vector<Scalar, 10>;
   using Control = Vector6<Scalar>;
   using Disturbance = Vector6<Scalar>;
   using InputMatrix = Matrix<Scalar, 10, 6>;
   using CertificateMatrix = Matrix<Scalar, 9, 9>;  ///< on [σ; ε; ω]
 
-  HoverMode() noexcept = default;
-
-  [[nodiscard]] static Result<HoverMode> create(const MassProperties<Scalar>& body,
+  /// Validates Σ0 = Ω0 = 0 (Sec. III.C: trim_not_hover), the weights and Cσ, Cω, Cωε > 0.
+  [[nodiscard]] static Result<HoverMode> create(const MassProperties<Scalar>& body, const Trim<Scalar>& trim,
                                                 const DesignWeights<Scalar>& weights,
                                                 const ControlGains<Scalar>& gains) noexcept {
-    Result<HoverMode> r;
-    const auto velocity = HoverVelocityLoop<Scalar>::create(body, weights, gains);
-    const auto attitude = HoverAttitudeLoop<Scalar>::create(body, weights, gains);
-    r.status = velocity.ok() ? attitude.status : velocity.status;
-    if (r.status != Status::ok) return r;
-    r.value.velocity_ = velocity.value;
-    r.value.attitude_ = attitude.value;
-    return r;
+    if (const Status s = validate_mode_inputs<HoverMode>(trim, weights, gains); s != Status::ok) return s;
+    return HoverMode(HoverVelocityLoop<Scalar>::create(body, weights, gains).value(),
+                     HoverAttitudeLoop<Scalar>::create(body, weights, gains).value());
   }
 
+  [[nodiscard]] static State state(const Deviation<Scalar>& d) noexcept { return attitude_state(d); }
+  [[nodiscard]] static Deviation<Scalar> deviation(const State& x) noexcept { return attitude_state_deviation(x); }
+  [[nodiscard]] static Vector<Scalar, 9> certificate_coordinates(const State& x) noexcept {
+    return attitude_certificate_coordinates(x);
+  }
+
+  [[nodiscard]] const MassProperties<Scalar>& body() const noexcept { return velocity_.body(); }
+  [[nodiscard]] const Trim<Scalar>& trim() const noexcept { return velocity_.trim(); }
+  [[nodiscard]] const DesignWeights<Scalar>& weights() const noexcept { return velocity_.weights(); }
+  [[nodiscard]] const ControlGains<Scalar>& gains() const noexcept { return velocity_.gains(); }
   [[nodiscard]] const HoverVelocityLoop<Scalar>& velocity_loop() const noexcept { return velocity_; }
   [[nodiscard]] const HoverAttitudeLoop<Scalar>& attitude_loop() const noexcept { return attitude_; }
 
@@ -304,42 +321,30 @@ class HoverMode {
     return g;
   }
   /// [Eq. (52); Eq. (48)].
-  [[nodiscard]] Control control(const State& x) const noexcept {
+  [[nodiscard]] EIGEN_ALWAYS_INLINE Control control(const State& x) const noexcept {
     Control u;
     u.template head<3>() = velocity_.control(x.template head<3>());
     u.template tail<3>() = attitude_.control(x.template tail<7>());
     return u;
   }
   /// h1ᵀh1 of Eq. (37) with both loops: Eq. (50b) + Eq. (46b).
-  [[nodiscard]] Scalar performance_squared(const State& x) const noexcept {
-    return velocity_.performance_squared(x.template head<3>()) + attitude_.performance_squared(x.template tail<7>());
+  [[nodiscard]] EIGEN_ALWAYS_INLINE PerformanceParts<Scalar> performance(const State& x) const noexcept {
+    return velocity_.performance(x.template head<3>()) + attitude_.performance(x.template tail<7>());
   }
-  /// h1 of Eq. (37) with Σ0 = 0.
-  [[nodiscard]] Scalar performance(const State& x) const noexcept {
-    using std::sqrt;
-    return sqrt(performance_squared(x));
-  }
-  /// f(x) of Eq. (35) with Σ0 = 0: [−S(ω)σ; Eq. (46a) drift].
+  /// f(x) of Eq. (35) with Σ0 = 0: [Eq. (50a) drift; Eq. (46a) drift].
   [[nodiscard]] State drift(const State& x) const noexcept {
-    State f;
-    f.template head<3>() = velocity_.drift(x.template head<3>(), x.template tail<3>());
-    f.template tail<7>() = attitude_.drift(x.template tail<7>());
-    return f;
+    return attitude_state_dynamics(body(), trim(), x, Vector6<Scalar>(Vector6<Scalar>::Zero()));
   }
   /// g1 = g2 of Eq. (35).
   [[nodiscard]] InputMatrix input_matrix() const noexcept {
     InputMatrix g = InputMatrix::Zero();
     g.template block<3, 3>(0, 0) = velocity_.input_matrix();
-    g.template block<3, 3>(7, 3) = velocity_.body().inertia_inverse();
+    g.template block<3, 3>(7, 3) = body().inertia_inverse();
     return g;
   }
   /// Eq. (35) with Σ0 = 0: dx/dt = f(x) + g1 d + g2 u.
   [[nodiscard]] State dynamics(const State& x, const Control& u, const Disturbance& d) const noexcept {
-    State dx;
-    dx.template head<3>() =
-        velocity_.dynamics(x.template head<3>(), x.template tail<3>(), u.template head<3>(), d.template head<3>());
-    dx.template tail<7>() = attitude_.dynamics(x.template tail<7>(), u.template tail<3>(), d.template tail<3>());
-    return dx;
+    return attitude_state_dynamics(body(), trim(), x, Vector6<Scalar>(u + d));
   }
   /// Full HJPDI left-hand side (Eq. 38 with Σ0 = 0) = the sum of the two loops' left-hand sides.
   [[nodiscard]] Scalar hjpdi(const State& x) const noexcept {
@@ -361,12 +366,38 @@ class HoverMode {
     const Scalar lambda = max(velocity_.certificate().lambda_max, attitude_.certificate().lambda_max);
     return Certificate<Scalar, 9>{certificate_matrix(), lambda};
   }
+  /// λmax as its groups (for the designs): the velocity loop's a = ¼ m_s ρσ − k Cσ², the attitude
+  /// loop's e = ½ ρη π² − k Cωε² and c = (3/2 Cωε + ¼ ρω)‖I_M‖ − k Cω² (k = ½(ρu⁻² − γ⁻²)); the
+  /// loops share no gain.
+  [[nodiscard]] CertificateGroups<Scalar> certificate_groups() const noexcept {
+    CertificateGroups<Scalar> g = velocity_.certificate_groups();
+    const Scalar k = Scalar(-0.5) * weights().hjpdi_coefficient();
+    const Scalar pi = Constants<Scalar>::pi();
+    const Scalar cw = gains().c_omega, ce = gains().c_omega_eps, n = body().inertia_norm();
+    g.add(Scalar(0.5) * weights().rho_eta * pi * pi - k * ce * ce, Scalar(0), Scalar(0), Scalar(-2) * k * ce);
+    g.add((Scalar(1.5) * ce + Scalar(0.25) * weights().rho_omega) * n - k * cw * cw, Scalar(0), Scalar(-2) * k * cw,
+          Scalar(1.5) * n);
+    return g;
+  }
+
   /// Eq. (10) with the [σ; ε] block leading.
   [[nodiscard]] SchurComplementTest<Scalar> schur_test() const noexcept {
     return schur_complement_test<6>(certificate_matrix());
   }
 
+  /// The analytic bounds: Eq. (53), Eq. (43a) (= Eq. 49, first part), Eq. (49) corrected at `at.c_omega_eps`.
+  [[nodiscard]] static ControlGains<Scalar> gain_bounds(const MassProperties<Scalar>& body, const Trim<Scalar>&,
+                                                        const DesignWeights<Scalar>& w,
+                                                        const ControlGains<Scalar>& at) noexcept {
+    return {HoverVelocityLoop<Scalar>::c_sigma_bound(body, w),
+            HoverAttitudeLoop<Scalar>::c_omega_bound(body, w, at.c_omega_eps),
+            HoverAttitudeLoop<Scalar>::c_omega_eps_bound(w)};
+  }
+
  private:
+  HoverMode(const HoverVelocityLoop<Scalar>& velocity, const HoverAttitudeLoop<Scalar>& attitude) noexcept
+      : velocity_(velocity), attitude_(attitude) {}
+
   HoverVelocityLoop<Scalar> velocity_;
   HoverAttitudeLoop<Scalar> attitude_;
 };

@@ -21,9 +21,7 @@
 #include <cstdint>
 #include <limits>
 
-#include "nlhinf/control/hover.hpp"
-#include "nlhinf/control/velocity_attitude.hpp"
-#include "nlhinf/control/velocity_body_rate.hpp"
+#include "nlhinf/control/modes.hpp"
 #include "nlhinf/core/attitude.hpp"
 #include "nlhinf/core/rigid_body.hpp"
 #include "nlhinf/core/status.hpp"
@@ -31,6 +29,14 @@
 #include "nlhinf/detail/finite.hpp"
 
 namespace nlhinf {
+
+/// The rule one saturation limit obeys: > 0 (non_positive_limit), +∞ allowed (that axis is
+/// unlimited), NaN and −∞ refused (non_finite_input).
+template <class Scalar>
+[[nodiscard]] Status validate_limit(Scalar limit) noexcept {
+  if (limit != limit || limit == -std::numeric_limits<Scalar>::infinity()) return Status::non_finite_input;
+  return limit > Scalar(0) ? Status::ok : Status::non_positive_limit;
+}
 
 /// Per-axis bounds on the feedback command: |u_σ,i| ≤ force(i), |u_ω,i| ≤ moment(i), physical
 /// units (lbf or N, ft·lbf or N·m) in body axes. +∞ (the default) leaves an axis unlimited.
@@ -46,14 +52,14 @@ struct SaturationLimits {
     const Scalar inf = std::numeric_limits<Scalar>::infinity();
     return (force.array() == inf).all() && (moment.array() == inf).all();
   }
-  /// ok, non_finite_input (a NaN or −∞) or non_positive_limit (a limit ≤ 0).
+  /// validate_limit on every axis: ok, non_finite_input (a NaN or −∞; reported first) or
+  /// non_positive_limit (a limit ≤ 0).
   [[nodiscard]] Status validate() const noexcept {
-    const Scalar inf = std::numeric_limits<Scalar>::infinity();
     Status s = Status::ok;
     for (int i = 0; i < 6; ++i) {
-      const Scalar l = i < 3 ? force(i) : moment(i - 3);
-      if (l != l || l == -inf) return Status::non_finite_input;
-      if (!(l > Scalar(0))) s = Status::non_positive_limit;
+      const Status axis = validate_limit(i < 3 ? force(i) : moment(i - 3));
+      if (axis == Status::non_finite_input) return axis;
+      if (axis != Status::ok) s = axis;
     }
     return s;
   }
@@ -124,118 +130,35 @@ struct Command {
   }
 };
 
-namespace detail {
-/// How a sampled controller evaluates each mode's law on a measurement. One specialization per
-/// mode: Scalar; uses_attitude (q is read, checked and rescaled); trim(mode); law(mode, σ, ω, q).
-template <class Mode>
-struct SampledLaw;
-
-template <class S>
-struct SampledLaw<VelocityBodyRateMode<S>> {
-  using Scalar = S;
-  static constexpr bool uses_attitude = false;
-  static Trim<S> trim(const VelocityBodyRateMode<S>& m) noexcept { return m.trim(); }
-  /// Eq. (31).
-  static Vector6<S> law(const VelocityBodyRateMode<S>& m, const Vector3<S>& sigma, const Vector3<S>& omega,
-                        const Quaternion<S>&) noexcept {
-    Vector6<S> x;
-    x.template head<3>() = sigma;
-    x.template tail<3>() = omega;
-    return m.control(x);
-  }
-};
-
-template <class S>
-struct SampledLaw<VelocityAttitudeMode<S>> {
-  using Scalar = S;
-  static constexpr bool uses_attitude = true;
-  static Trim<S> trim(const VelocityAttitudeMode<S>& m) noexcept { return m.trim(); }
-  /// Eq. (45).
-  static Vector6<S> law(const VelocityAttitudeMode<S>& m, const Vector3<S>& sigma, const Vector3<S>& omega,
-                        const Quaternion<S>& q) noexcept {
-    return m.control(make_attitude_state(sigma, q, omega));
-  }
-};
-
-template <class S>
-struct SampledLaw<HoverMode<S>> {
-  using Scalar = S;
-  static constexpr bool uses_attitude = true;
-  static Trim<S> trim(const HoverMode<S>&) noexcept { return Trim<S>{}; }  // Σ0 = Ω0 = 0 (Sec. III.C)
-  /// [Eq. (52); Eq. (48)].
-  static Vector6<S> law(const HoverMode<S>& m, const Vector3<S>& sigma, const Vector3<S>& omega,
-                        const Quaternion<S>& q) noexcept {
-    return m.control(make_attitude_state(sigma, q, omega));
-  }
-};
-
-template <class S>
-struct SampledLaw<HoverVelocityLoop<S>> {
-  using Scalar = S;
-  static constexpr bool uses_attitude = false;
-  static Trim<S> trim(const HoverVelocityLoop<S>&) noexcept { return Trim<S>{}; }
-  /// [Eq. (52); 0]: the hover velocity loop alone (Fig. 7), no moment command.
-  static Vector6<S> law(const HoverVelocityLoop<S>& m, const Vector3<S>& sigma, const Vector3<S>&,
-                        const Quaternion<S>&) noexcept {
-    Vector6<S> u;
-    u.template head<3>() = m.control(sigma);
-    u.template tail<3>().setZero();
-    return u;
-  }
-};
-
-template <class S>
-struct SampledLaw<HoverAttitudeLoop<S>> {
-  using Scalar = S;
-  static constexpr bool uses_attitude = true;
-  static Trim<S> trim(const HoverAttitudeLoop<S>&) noexcept { return Trim<S>{}; }
-  /// [0; Eq. (48)]: the hover attitude loop alone, no force command.
-  static Vector6<S> law(const HoverAttitudeLoop<S>& m, const Vector3<S>&, const Vector3<S>& omega,
-                        const Quaternion<S>& q) noexcept {
-    Vector6<S> u;
-    u.template head<3>().setZero();
-    u.template tail<3>() = m.control(HoverAttitudeLoop<S>::make_state(q, omega));
-    return u;
-  }
-};
-}  // namespace detail
-
-/// The sampled-data controller of one mode (VelocityBodyRateMode, VelocityAttitudeMode,
-/// HoverMode, HoverVelocityLoop or HoverAttitudeLoop), with optional per-axis saturation.
+/// The sampled-data controller of one mode (any mode of control/modes.hpp: it evaluates the mode's
+/// control() on Mode::state of the measured deviation), with optional per-axis saturation.
 ///
 /// Typical use, at a fixed rate (examples/sampled_controller/main.cpp):
 /// @code
 ///   auto c = SampledVelocityAttitudeControllerd::create(mode, limits);  // once, off the loop
 ///   for (;;) {                                                          // every 1/f_s seconds
-///     const Command<double> u = c.value.update(read_sensors());
+///     const Command<double> u = c.value().update(read_sensors());
 ///     write_actuators(u.force, u.moment);  // held until the next sample
 ///   }
 /// @endcode
 template <class Mode>
 class SampledController {
  public:
-  using Law = detail::SampledLaw<Mode>;
-  using Scalar = typename Law::Scalar;
+  using Scalar = typename Mode::State::Scalar;
   using ModeType = Mode;
-  static constexpr bool uses_attitude = Law::uses_attitude;
-
-  SampledController() noexcept = default;
+  /// The law reads the attitude: q is checked (and rescaled) before use.
+  static constexpr bool uses_attitude = ModeProperties<Mode>::has_attitude;
 
   /// `mode` from its own create() (gains, weights, trim validated there); `limits` each > 0
   /// (+∞ = unlimited). Refuses non-positive (non_positive_limit) or NaN (non_finite_input) limits.
   [[nodiscard]] static Result<SampledController> create(const Mode& mode,
                                                         const SaturationLimits<Scalar>& limits = {}) noexcept {
-    Result<SampledController> r;
-    r.status = limits.validate();
-    if (r.status != Status::ok) return r;
-    r.value.mode_ = mode;
-    r.value.trim_ = Law::trim(mode);
-    r.value.limits_ = limits;
-    return r;
+    if (const Status s = limits.validate(); s != Status::ok) return s;
+    return SampledController(mode, limits);
   }
 
   [[nodiscard]] const Mode& mode() const noexcept { return mode_; }
-  [[nodiscard]] const Trim<Scalar>& trim() const noexcept { return trim_; }
+  [[nodiscard]] const Trim<Scalar>& trim() const noexcept { return mode_.trim(); }
   [[nodiscard]] const SaturationLimits<Scalar>& limits() const noexcept { return limits_; }
 
   /// One sample: the command for measurement m, which becomes last(). On a rejected measurement
@@ -270,9 +193,8 @@ class SampledController {
       }
     }
     // Deviations from the trim (Sec. III): σ = Σ − Σ0, ω = Ω − Ω0.
-    const Vector3<Scalar> sigma = m.velocity - trim_.velocity;
-    const Vector3<Scalar> omega = m.body_rate - trim_.body_rate;
-    Vector6<Scalar> u = Law::law(mode_, sigma, omega, q);
+    const Deviation<Scalar> d{m.velocity - trim().velocity, m.body_rate - trim().body_rate, q};
+    Vector6<Scalar> u = mode_.control(Mode::state(d));
     if (!detail::all_finite(u)) return reject;  // overflow: never hand on ∞
     for (int i = 0; i < 6; ++i) {
       const Scalar limit = i < 3 ? limits_.force(i) : limits_.moment(i - 3);
@@ -302,8 +224,10 @@ class SampledController {
   }
 
  private:
+  SampledController(const Mode& mode, const SaturationLimits<Scalar>& limits) noexcept
+      : mode_(mode), limits_(limits) {}
+
   Mode mode_;
-  Trim<Scalar> trim_;
   SaturationLimits<Scalar> limits_;
   Command<Scalar> last_;
   std::uint32_t rejections_ = 0;
@@ -316,9 +240,7 @@ using SampledVelocityAttitudeController = SampledController<VelocityAttitudeMode
 template <class Scalar>
 using SampledHoverController = SampledController<HoverMode<Scalar>>;
 template <class Scalar>
-using SampledHoverVelocityController = SampledController<HoverVelocityLoop<Scalar>>;
-template <class Scalar>
-using SampledHoverAttitudeController = SampledController<HoverAttitudeLoop<Scalar>>;
+using SampledHoverVelocityController = SampledController<HoverVelocityOnlyMode<Scalar>>;
 
 using SampledVelocityBodyRateControllerd = SampledVelocityBodyRateController<double>;
 using SampledVelocityBodyRateControllerf = SampledVelocityBodyRateController<float>;
@@ -328,7 +250,11 @@ using SampledHoverControllerd = SampledHoverController<double>;
 using SampledHoverControllerf = SampledHoverController<float>;
 using SampledHoverVelocityControllerd = SampledHoverVelocityController<double>;
 using SampledHoverVelocityControllerf = SampledHoverVelocityController<float>;
-using SampledHoverAttitudeControllerd = SampledHoverAttitudeController<double>;
-using SampledHoverAttitudeControllerf = SampledHoverAttitudeController<float>;
+using SaturationLimitsd = SaturationLimits<double>;
+using SaturationLimitsf = SaturationLimits<float>;
+using Measurementd = Measurement<double>;
+using Measurementf = Measurement<float>;
+using Commandd = Command<double>;
+using Commandf = Command<float>;
 
 }  // namespace nlhinf

@@ -3,185 +3,153 @@
 /// Mode 2, nonlinear H∞ velocity and attitude control (Sec. V): track Σ0 with Ω0 = 0 and bring
 /// the body axes onto the inertial (desired) axes.
 ///
-/// State x = [σ; ε; η; ω] ∈ R¹⁰ in the order of Eq. (35), with q = [η; ε] a unit quaternion;
-/// control u = [u_σ; u_ω]; disturbance d = [d_σ; d_ω]. The certificate of Eq. (42) acts on
-/// [σ; ε; ω] ∈ R⁹.
+/// State x = [σ; ε; η; ω] ∈ R¹⁰ in the order of Eq. (35) (control/attitude_state.hpp), with
+/// q = [η; ε] a unit quaternion; control u = [u_σ; u_ω]; disturbance d = [d_σ; d_ω]. The
+/// certificate of Eq. (42) acts on [σ; ε; ω] ∈ R⁹.
 
 #include <cmath>
 #include <limits>
 
-#include "nlhinf/core/attitude.hpp"
+#include "nlhinf/control/attitude_state.hpp"
+#include "nlhinf/control/gain_bounds.hpp"
+#include "nlhinf/control/mode.hpp"
 #include "nlhinf/core/certificate.hpp"
+#include "nlhinf/core/constants.hpp"
 #include "nlhinf/core/cross_product.hpp"
-#include "nlhinf/core/gains.hpp"
 #include "nlhinf/core/hjpdi.hpp"
-#include "nlhinf/core/mass_properties.hpp"
-#include "nlhinf/core/rigid_body.hpp"
-#include "nlhinf/core/weights.hpp"
 
 namespace nlhinf {
 
-/// Layout of the 10-element attitude-mode state of Eq. (35).
-struct AttitudeStateLayout {
-  static constexpr int sigma = 0;    ///< σ: elements 0-2
-  static constexpr int epsilon = 3;  ///< ε: elements 3-5
-  static constexpr int eta = 6;      ///< η: element 6
-  static constexpr int omega = 7;    ///< ω: elements 7-9
+template <class Scalar>
+class VelocityAttitudeMode;
+
+template <class Scalar>
+struct ModeProperties<VelocityAttitudeMode<Scalar>> {
+  static constexpr const char* name = "velocity_attitude";
+  static constexpr const char* law = "Eq. (45)";
+  static constexpr const char* certificate_name = "A of Eq. (42)";
+  static constexpr bool has_attitude = true;
+  static constexpr bool has_lyapunov = true;
+  static constexpr bool has_certificate = true;
+  static constexpr GainSet gains{true, true, true};
+  static constexpr TrimRequirement trim = TrimRequirement::zero_body_rate;
+  static constexpr int state_size = 10;
+  static constexpr int certificate_size = 9;
 };
-
-/// x = [σ; ε; η; ω] from σ, the quaternion q = [η; ε] and ω.
-template <class Scalar>
-[[nodiscard]] Vector<Scalar, 10> make_attitude_state(const Vector3<Scalar>& sigma, const Quaternion<Scalar>& q,
-                                                     const Vector3<Scalar>& omega) noexcept {
-  // Segment assignments, not a comma initializer: gcc 12 -O3 warns falsely on the latter for float.
-  Vector<Scalar, 10> x;
-  x.template segment<3>(AttitudeStateLayout::sigma) = sigma;
-  x.template segment<3>(AttitudeStateLayout::epsilon) = q.template tail<3>();
-  x(AttitudeStateLayout::eta) = q(0);
-  x.template segment<3>(AttitudeStateLayout::omega) = omega;
-  return x;
-}
-
-/// The quaternion q = [η; ε] held in an attitude-mode state.
-template <class Scalar>
-[[nodiscard]] Quaternion<Scalar> attitude_of(const Vector<Scalar, 10>& x) noexcept {
-  return Quaternion<Scalar>(x(AttitudeStateLayout::eta), x(3), x(4), x(5));
-}
 
 /// The velocity + attitude controller of Sec. V with its Lyapunov function, HJPDI and certificate.
 template <class Scalar>
-class VelocityAttitudeMode {
+class VelocityAttitudeMode : public ModeData<Scalar> {
  public:
+  using Properties = ModeProperties<VelocityAttitudeMode>;
   using State = Vector<Scalar, 10>;  ///< x = [σ; ε; η; ω]
   using Control = Vector6<Scalar>;
   using Disturbance = Vector6<Scalar>;
   using InputMatrix = Matrix<Scalar, 10, 6>;
   using CertificateMatrix = Matrix<Scalar, 9, 9>;
 
-  VelocityAttitudeMode() noexcept = default;
-
-  /// Validates the weights, Ω0 = 0 (this mode's premise, Sec. III.B) and Cσ, Cω, Cωε > 0.
+  /// Validates the weights, Ω0 = 0 (this mode's premise, Sec. III.B: trim_body_rate_not_zero) and
+  /// Cσ, Cω, Cωε > 0.
   [[nodiscard]] static Result<VelocityAttitudeMode> create(const MassProperties<Scalar>& body, const Trim<Scalar>& trim,
                                                            const DesignWeights<Scalar>& weights,
                                                            const ControlGains<Scalar>& gains) noexcept {
-    Result<VelocityAttitudeMode> r;
-    r.status = validate(weights);
-    if (r.status == Status::ok && !trim.finite()) r.status = Status::non_finite_input;
-    if (r.status == Status::ok && !trim.body_rate.isZero(Scalar(0))) r.status = Status::trim_body_rate_not_zero;
-    if (r.status == Status::ok)
-      r.status = detail::validate_positive_gains(gains.c_sigma, gains.c_omega, gains.c_omega_eps);
-    if (r.status != Status::ok) return r;
-    r.value.body_ = body;
-    r.value.trim_ = trim;
-    r.value.weights_ = weights;
-    r.value.gains_ = gains;
-    return r;
+    if (const Status s = validate_mode_inputs<VelocityAttitudeMode>(trim, weights, gains); s != Status::ok) return s;
+    return VelocityAttitudeMode(body, trim, weights, gains);
   }
 
-  [[nodiscard]] const MassProperties<Scalar>& body() const noexcept { return body_; }
-  [[nodiscard]] const Trim<Scalar>& trim() const noexcept { return trim_; }
-  [[nodiscard]] const DesignWeights<Scalar>& weights() const noexcept { return weights_; }
-  [[nodiscard]] const ControlGains<Scalar>& gains() const noexcept { return gains_; }
+  [[nodiscard]] static State state(const Deviation<Scalar>& d) noexcept { return attitude_state(d); }
+  [[nodiscard]] static Deviation<Scalar> deviation(const State& x) noexcept { return attitude_state_deviation(x); }
+  /// [σ; ε; ω]: the vector A of Eq. (42) acts on.
+  [[nodiscard]] static Vector<Scalar, 9> certificate_coordinates(const State& x) noexcept {
+    return attitude_certificate_coordinates(x);
+  }
 
   /// Cη of Eq. (41).
-  [[nodiscard]] Scalar c_eta() const noexcept { return attitude_gain_eta(gains_, weights_); }
+  [[nodiscard]] Scalar c_eta() const noexcept { return attitude_gain_eta(gains(), weights()); }
 
   /// Eq. (39) corrected (ERRATA 1): E = ½ Cσ m_s σᵀσ + ½ Cω ωᵀI_M ω + Cωε ωᵀI_M ε + 2Cη(1 − η).
   /// The paper prints ½ Cσ σᵀσ; only with m_s does Eq. (6) give the law of Eq. (45).
   [[nodiscard]] Scalar lyapunov(const State& x) const noexcept {
     const Vector3<Scalar> s = x.template segment<3>(0), e = x.template segment<3>(3), w = x.template segment<3>(7);
-    const Vector3<Scalar> iw = body_.inertia() * w;
-    return Scalar(0.5) * gains_.c_sigma * body_.mass() * s.squaredNorm() + Scalar(0.5) * gains_.c_omega * w.dot(iw) +
-           gains_.c_omega_eps * iw.dot(e) + Scalar(2) * c_eta() * (Scalar(1) - x(6));
+    const Vector3<Scalar> iw = body().inertia() * w;
+    return Scalar(0.5) * gains().c_sigma * body().mass() * s.squaredNorm() + Scalar(0.5) * gains().c_omega * w.dot(iw) +
+           gains().c_omega_eps * iw.dot(e) + Scalar(2) * c_eta() * (Scalar(1) - x(6));
   }
 
   /// ∂E/∂x = [Cσ m_s σ; Cωε I_M ω; −2Cη; Cω I_M ω + Cωε I_M ε].
   [[nodiscard]] State lyapunov_gradient(const State& x) const noexcept {
-    const Matrix3<Scalar>& im = body_.inertia();
+    const Matrix3<Scalar>& im = body().inertia();
     const Vector3<Scalar> e = x.template segment<3>(3), w = x.template segment<3>(7);
     State g;
-    g.template segment<3>(0) = gains_.c_sigma * body_.mass() * x.template segment<3>(0);
-    g.template segment<3>(3) = gains_.c_omega_eps * (im * w);
+    g.template segment<3>(0) = gains().c_sigma * body().mass() * x.template segment<3>(0);
+    g.template segment<3>(3) = gains().c_omega_eps * (im * w);
     g(6) = -Scalar(2) * c_eta();
-    g.template segment<3>(7) = im * (gains_.c_omega * w + gains_.c_omega_eps * e);
+    g.template segment<3>(7) = im * (gains().c_omega * w + gains().c_omega_eps * e);
     return g;
   }
 
   /// Eq. (45): u_σ = −(1/ρu²) Cσ σ, u_ω = −(1/ρu²)(Cω ω + Cωε ε).
-  [[nodiscard]] Control control(const State& x) const noexcept {
-    const Scalar k = Scalar(1) / (weights_.rho_u * weights_.rho_u);
+  [[nodiscard]] EIGEN_ALWAYS_INLINE Control control(const State& x) const noexcept {
+    const Scalar k = this->inverse_rho_u_squared();
     Control u;
-    u.template head<3>() = -k * gains_.c_sigma * x.template segment<3>(0);
+    u.template head<3>() = -k * gains().c_sigma * x.template segment<3>(0);
     u.template tail<3>() =
-        -k * (gains_.c_omega * x.template segment<3>(7) + gains_.c_omega_eps * x.template segment<3>(3));
+        -k * (gains().c_omega * x.template segment<3>(7) + gains().c_omega_eps * x.template segment<3>(3));
     return u;
   }
 
-  /// h1ᵀh1 of Eq. (37): ½ m_s ρσ σᵀσ + ½ ρω ωᵀI_M ω + ρη D², D = 2 arccos|η| (Eq. 36).
-  [[nodiscard]] Scalar performance_squared(const State& x) const noexcept {
-    const Vector3<Scalar> s = x.template segment<3>(0), w = x.template segment<3>(7);
-    const Scalar d = geodesic_distance(attitude_of(x));
-    return Scalar(0.5) * body_.mass() * weights_.rho_sigma * s.squaredNorm() +
-           Scalar(0.5) * weights_.rho_omega * w.dot(body_.inertia() * w) + weights_.rho_eta * d * d;
-  }
-  /// h1 = ‖h1-vector‖ of Eq. (37).
-  [[nodiscard]] Scalar performance(const State& x) const noexcept {
-    using std::sqrt;
-    return sqrt(performance_squared(x));
+  /// h1ᵀh1 of Eq. (37): ½ m_s ρσ σᵀσ + ½ ρω ωᵀI_M ω (kinetic) + ρη D², D = 2 arccos|η| (Eq. 36).
+  [[nodiscard]] EIGEN_ALWAYS_INLINE PerformanceParts<Scalar> performance(const State& x) const noexcept {
+    return {velocity_performance(body(), weights(), Vector3<Scalar>(x.template segment<3>(0))) +
+                rate_performance(body(), weights(), Vector3<Scalar>(x.template segment<3>(7))),
+            attitude_performance(weights(), attitude_of(x))};
   }
 
-  /// f(x) of Eq. (35): [−S(ω)σ + S(Σ0)ω; ½ηω + ½S(ε)ω; −½εᵀω; −I_M⁻¹S(ω)I_M ω].
+  /// f(x) of Eq. (35): [−S(ω)σ + S(Σ0)ω; ½ηω + ½S(ε)ω; −½εᵀω; −I_M⁻¹S(ω)I_M ω] (Eq. 14 with Ω0 = 0
+  /// and Eq. 34).
   [[nodiscard]] State drift(const State& x) const noexcept {
-    const Vector3<Scalar> s = x.template segment<3>(0), w = x.template segment<3>(7);
-    State f;
-    f.template segment<3>(0) = -cross(w, s) + cross(trim_.velocity, w);
-    const Quaternion<Scalar> dq = quaternion_rate(attitude_of(x), w);  // Eq. (34)
-    f.template segment<3>(3) = dq.template tail<3>();
-    f(6) = dq(0);
-    f.template segment<3>(7) = -body_.inertia_inverse() * cross(w, body_.inertia() * w);
-    return f;
+    return attitude_state_dynamics(body(), trim(), x, Vector6<Scalar>(Vector6<Scalar>::Zero()));
   }
 
   /// g1 = g2 of Eq. (35): [[m_s⁻¹ I3, 0]; [0, 0]; [0, 0]; [0, I_M⁻¹]].
   [[nodiscard]] InputMatrix input_matrix() const noexcept {
     InputMatrix g = InputMatrix::Zero();
-    g.template block<3, 3>(0, 0) = Matrix3<Scalar>::Identity() / body_.mass();
-    g.template block<3, 3>(7, 3) = body_.inertia_inverse();
+    g.template block<3, 3>(0, 0) = Matrix3<Scalar>::Identity() / body().mass();
+    g.template block<3, 3>(7, 3) = body().inertia_inverse();
     return g;
   }
 
   /// Eq. (35): dx/dt = f(x) + g1 d + g2 u.
   [[nodiscard]] State dynamics(const State& x, const Control& u, const Disturbance& d) const noexcept {
-    State dx = drift(x);
-    dx.template segment<3>(0) += (u.template head<3>() + d.template head<3>()) / body_.mass();
-    dx.template segment<3>(7) += body_.inertia_inverse() * (u.template tail<3>() + d.template tail<3>());
-    return dx;
+    return attitude_state_dynamics(body(), trim(), x, Vector6<Scalar>(u + d));
   }
 
   /// Left-hand side of the HJPDI, Eq. (38) (= Eq. 5 with Eqs. 35, 37, 39), at state x.
   /// Bounded above by [σ; ε; ω]ᵀ A [σ; ε; ω] with A of Eq. (42).
   [[nodiscard]] Scalar hjpdi(const State& x) const noexcept {
     const InputMatrix g = input_matrix();
-    return hjpdi_left_hand_side<Scalar, 10, 6>(lyapunov_gradient(x), drift(x), g, g, performance_squared(x), weights_);
+    return hjpdi_left_hand_side<Scalar, 10, 6>(lyapunov_gradient(x), drift(x), g, g, performance(x).squared(),
+                                               weights());
   }
 
   /// The central matrix A of Eq. (42), on [σ; ε; ω]:
   ///   A11 = [½Cσ²(γ⁻² − ρu⁻²) + ¼ m_s ρσ] I3,  A13 = ½ Cσ m_s S(Σ0),
   ///   A22 = [½Cωε²(γ⁻² − ρu⁻²) + ½ ρη π²] I3,  A33 = [½Cω²(γ⁻² − ρu⁻²) + (3/2 Cωε + ¼ρω)‖I_M‖] I3.
   [[nodiscard]] CertificateMatrix certificate_matrix() const noexcept {
-    const Scalar kappa = weights_.hjpdi_coefficient();
-    const Scalar pi = Scalar(3.14159265358979323846);
+    const Scalar kappa = weights().hjpdi_coefficient();
+    const Scalar pi = Constants<Scalar>::pi();
     const Matrix3<Scalar> id = Matrix3<Scalar>::Identity();
+    const ControlGains<Scalar>& g = gains();
     CertificateMatrix a = CertificateMatrix::Zero();
     a.template block<3, 3>(0, 0) =
-        (Scalar(0.5) * gains_.c_sigma * gains_.c_sigma * kappa + Scalar(0.25) * body_.mass() * weights_.rho_sigma) * id;
-    a.template block<3, 3>(0, 6) = Scalar(0.5) * gains_.c_sigma * body_.mass() * cross_product_matrix(trim_.velocity);
+        (Scalar(0.5) * g.c_sigma * g.c_sigma * kappa + Scalar(0.25) * body().mass() * weights().rho_sigma) * id;
+    a.template block<3, 3>(0, 6) = Scalar(0.5) * g.c_sigma * body().mass() * cross_product_matrix(trim().velocity);
     a.template block<3, 3>(6, 0) = a.template block<3, 3>(0, 6).transpose();
     a.template block<3, 3>(3, 3) =
-        (Scalar(0.5) * gains_.c_omega_eps * gains_.c_omega_eps * kappa + Scalar(0.5) * weights_.rho_eta * pi * pi) * id;
+        (Scalar(0.5) * g.c_omega_eps * g.c_omega_eps * kappa + Scalar(0.5) * weights().rho_eta * pi * pi) * id;
     a.template block<3, 3>(6, 6) =
-        (Scalar(0.5) * gains_.c_omega * gains_.c_omega * kappa +
-         (Scalar(1.5) * gains_.c_omega_eps + Scalar(0.25) * weights_.rho_omega) * body_.inertia_norm()) *
+        (Scalar(0.5) * g.c_omega * g.c_omega * kappa +
+         (Scalar(1.5) * g.c_omega_eps + Scalar(0.25) * weights().rho_omega) * body().inertia_norm()) *
         id;
     return a;
   }
@@ -201,6 +169,39 @@ class VelocityAttitudeMode {
     return Certificate<Scalar, 9>{a, (lambda > a22 || lambda != lambda) ? lambda : a22};
   }
 
+  /// λmax(A) as its smooth groups, with gradients in (Cσ, Cω, Cωε) (for the designs). With
+  /// k = ½(ρu⁻² − γ⁻²), s = ‖Σ0‖, n = ‖I_M‖: ε decouples with eigenvalue e = ½ ρη π² − k Cωε² (A22),
+  /// and the [σ; ω] block [[a I3, ½Cσ m_s S(Σ0)], [·, c I3]], a = ¼ m_s ρσ − k Cσ²,
+  /// c = (3/2 Cωε + ¼ ρω) n − k Cω², has the eigenvalues a, c and, twice each,
+  /// h± = (a + c)/2 ± sqrt(((a − c)/2)² + b²), b = ½ Cσ m_s s (the singular values of S(Σ̂0) are
+  /// 1, 1, 0). So λmax(A) = max(e, h+) in closed form; with Σ0 = 0, max(e, a, c).
+  [[nodiscard]] CertificateGroups<Scalar> certificate_groups() const noexcept {
+    using std::hypot;
+    CertificateGroups<Scalar> g;
+    const Scalar k = Scalar(-0.5) * weights().hjpdi_coefficient();
+    const Scalar pi = Constants<Scalar>::pi();
+    const Scalar n = body().inertia_norm(), s = trim().velocity.norm(), m = body().mass();
+    const Scalar cs = gains().c_sigma, cw = gains().c_omega, ce = gains().c_omega_eps;
+    const Scalar a = Scalar(0.25) * m * weights().rho_sigma - k * cs * cs;
+    const Scalar c = (Scalar(1.5) * ce + Scalar(0.25) * weights().rho_omega) * n - k * cw * cw;
+    g.add(Scalar(0.5) * weights().rho_eta * pi * pi - k * ce * ce, Scalar(0), Scalar(0), Scalar(-2) * k * ce);  // A22
+    if (s > Scalar(0)) {
+      const Scalar b = Scalar(0.5) * cs * m * s;
+      const Scalar half = Scalar(0.5) * (a - c);
+      const Scalar r = hypot(half, b);                                      // > 0 for Cσ > 0
+      const Scalar da = Scalar(-2) * k * cs, db = Scalar(0.5) * m * s;      // ∂a/∂Cσ, ∂b/∂Cσ
+      const Scalar dc_w = Scalar(-2) * k * cw, dc_e = Scalar(1.5) * n;      // ∂c/∂Cω, ∂c/∂Cωε
+      g.add(Scalar(0.5) * (a + c) + r,                                      //
+            Scalar(0.5) * da + (half * Scalar(0.5) * da + b * db) / r,      //
+            Scalar(0.5) * dc_w - half * Scalar(0.5) * dc_w / r,             //
+            Scalar(0.5) * dc_e - half * Scalar(0.5) * dc_e / r);
+    } else {
+      g.add(a, Scalar(-2) * k * cs, Scalar(0), Scalar(0));
+      g.add(c, Scalar(0), Scalar(-2) * k * cw, Scalar(1.5) * n);
+    }
+    return g;
+  }
+
   /// Eq. (10) on A with the [σ; ε] block leading (A22 and A11 decouple, so this is Eqs. 43a-c).
   [[nodiscard]] SchurComplementTest<Scalar> schur_test() const noexcept {
     return schur_complement_test<6>(certificate_matrix());
@@ -210,23 +211,18 @@ class VelocityAttitudeMode {
   /// which makes E > 0 for every state other than the trim (E ≥ ½[ε; ω]ᵀ[[2Cη I3, Cωε I_M],
   /// [Cωε I_M, Cω I_M]][ε; ω] + ½ Cσ m_s σᵀσ, Sec. V).
   [[nodiscard]] Scalar lyapunov_positivity_margin() const noexcept {
-    return c_eta() * gains_.c_omega - Scalar(0.5) * gains_.c_omega_eps * gains_.c_omega_eps * body_.inertia_norm();
+    return c_eta() * gains().c_omega - Scalar(0.5) * gains().c_omega_eps * gains().c_omega_eps * body().inertia_norm();
   }
 
   /// Eq. (43a): Cωε > sqrt(ρη π² ρu² γ² / (γ² − ρu²)). +∞ when γ ≤ ρu.
   [[nodiscard]] static Scalar c_omega_eps_bound(const DesignWeights<Scalar>& w) noexcept {
-    using std::sqrt;
-    if (!(w.gamma > w.rho_u)) return std::numeric_limits<Scalar>::infinity();
-    const Scalar pi = Scalar(3.14159265358979323846);
-    return sqrt(w.rho_eta * pi * pi * w.bound_factor());
+    return attitude_gain_bound(w);
   }
 
   /// Eq. (43b) (ERRATA 2: ρ_s is ρu): Cσ > sqrt(m_s ρσ ρu² γ² / (2(γ² − ρu²))). +∞ when γ ≤ ρu.
   [[nodiscard]] static Scalar c_sigma_bound(const MassProperties<Scalar>& body,
                                             const DesignWeights<Scalar>& w) noexcept {
-    using std::sqrt;
-    if (!(w.gamma > w.rho_u)) return std::numeric_limits<Scalar>::infinity();
-    return sqrt(body.mass() * w.rho_sigma * w.bound_factor() / Scalar(2));
+    return velocity_gain_bound(body, w);
   }
 
   /// Eq. (43c) corrected (ERRATA 3, the whole bracket under the root):
@@ -245,11 +241,20 @@ class VelocityAttitudeMode {
     return sqrt(w.bound_factor() * bracket);
   }
 
+  /// The analytic bounds: Eq. (43b), Eq. (43a), and Eq. (43c) at `at` (its Cσ and Cωε).
+  [[nodiscard]] static ControlGains<Scalar> gain_bounds(const MassProperties<Scalar>& body, const Trim<Scalar>& trim,
+                                                        const DesignWeights<Scalar>& w,
+                                                        const ControlGains<Scalar>& at) noexcept {
+    return {c_sigma_bound(body, w), c_omega_bound(body, trim, w, at.c_sigma, at.c_omega_eps), c_omega_eps_bound(w)};
+  }
+
+  using ModeData<Scalar>::body;
+  using ModeData<Scalar>::trim;
+  using ModeData<Scalar>::weights;
+  using ModeData<Scalar>::gains;
+
  private:
-  MassProperties<Scalar> body_;
-  Trim<Scalar> trim_;
-  DesignWeights<Scalar> weights_;
-  ControlGains<Scalar> gains_;
+  using ModeData<Scalar>::ModeData;
 };
 
 using VelocityAttitudeModed = VelocityAttitudeMode<double>;

@@ -7,142 +7,164 @@
 #include <cmath>
 #include <limits>
 
+#include "nlhinf/control/gain_bounds.hpp"
+#include "nlhinf/control/mode.hpp"
+#include "nlhinf/control/velocity_rate_state.hpp"
 #include "nlhinf/core/certificate.hpp"
 #include "nlhinf/core/cross_product.hpp"
-#include "nlhinf/core/gains.hpp"
 #include "nlhinf/core/hjpdi.hpp"
-#include "nlhinf/core/mass_properties.hpp"
-#include "nlhinf/core/rigid_body.hpp"
-#include "nlhinf/core/weights.hpp"
 
 namespace nlhinf {
+
+template <class Scalar>
+class VelocityBodyRateMode;
+
+template <class Scalar>
+struct ModeProperties<VelocityBodyRateMode<Scalar>> {
+  static constexpr const char* name = "velocity_body_rate";
+  static constexpr const char* law = "Eq. (31)";
+  static constexpr const char* certificate_name = "M of Eq. (28)";
+  static constexpr bool has_attitude = false;
+  static constexpr bool has_lyapunov = true;
+  static constexpr bool has_certificate = true;
+  static constexpr GainSet gains{true, true, false};
+  static constexpr TrimRequirement trim = TrimRequirement::any;
+  static constexpr int state_size = 6;
+  static constexpr int certificate_size = 6;
+};
 
 /// The velocity + body-rate controller of Sec. IV with its Lyapunov function, HJPDI and
 /// certificate, for one vehicle, trim, set of weights and gains (Cσ, Cω; Cωε is not used).
 template <class Scalar>
-class VelocityBodyRateMode {
+class VelocityBodyRateMode : public ModeData<Scalar> {
  public:
+  using Properties = ModeProperties<VelocityBodyRateMode>;
   using State = Vector6<Scalar>;        ///< x = [σ; ω]
   using Control = Vector6<Scalar>;      ///< u = [u_σ; u_ω]
   using Disturbance = Vector6<Scalar>;  ///< d = [d_σ; d_ω]
   using InputMatrix = Matrix6<Scalar>;  ///< g1 = g2
   using CertificateMatrix = Matrix6<Scalar>;
 
-  VelocityBodyRateMode() noexcept = default;
-
   /// Validates the weights (γ > ρu > 0), a finite trim and Cσ, Cω > 0 (E > 0, Eq. 25).
   [[nodiscard]] static Result<VelocityBodyRateMode> create(const MassProperties<Scalar>& body, const Trim<Scalar>& trim,
                                                            const DesignWeights<Scalar>& weights,
                                                            const ControlGains<Scalar>& gains) noexcept {
-    Result<VelocityBodyRateMode> r;
-    r.status = validate(weights);
-    if (r.status == Status::ok && !trim.finite()) r.status = Status::non_finite_input;
-    if (r.status == Status::ok) r.status = detail::validate_positive_gains(gains.c_sigma, gains.c_omega, Scalar(1));
-    if (r.status != Status::ok) return r;
-    r.value.body_ = body;
-    r.value.trim_ = trim;
-    r.value.weights_ = weights;
-    r.value.gains_ = gains;
-    return r;
+    if (const Status s = validate_mode_inputs<VelocityBodyRateMode>(trim, weights, gains); s != Status::ok) return s;
+    return VelocityBodyRateMode(body, trim, weights, gains);
   }
 
-  [[nodiscard]] const MassProperties<Scalar>& body() const noexcept { return body_; }
-  [[nodiscard]] const Trim<Scalar>& trim() const noexcept { return trim_; }
-  [[nodiscard]] const DesignWeights<Scalar>& weights() const noexcept { return weights_; }
-  [[nodiscard]] const ControlGains<Scalar>& gains() const noexcept { return gains_; }
+  /// x = [σ; ω] (the attitude is not part of this mode).
+  [[nodiscard]] static State state(const Deviation<Scalar>& d) noexcept { return velocity_rate_state(d); }
+  /// σ, ω of x (attitude: identity).
+  [[nodiscard]] static Deviation<Scalar> deviation(const State& x) noexcept { return velocity_rate_deviation(x); }
+  /// The vector the certificate acts on: x itself.
+  [[nodiscard]] static State certificate_coordinates(const State& x) noexcept { return x; }
 
   /// Eq. (25): E = ½ Cσ m_s σᵀσ + ½ Cω ωᵀ I_M ω.
   [[nodiscard]] Scalar lyapunov(const State& x) const noexcept {
     const Vector3<Scalar> s = x.template head<3>(), w = x.template tail<3>();
-    return Scalar(0.5) * gains_.c_sigma * body_.mass() * s.squaredNorm() +
-           Scalar(0.5) * gains_.c_omega * w.dot(body_.inertia() * w);
+    return Scalar(0.5) * gains().c_sigma * body().mass() * s.squaredNorm() +
+           Scalar(0.5) * gains().c_omega * w.dot(body().inertia() * w);
   }
 
   /// ∂E/∂x = [Cσ m_s σ; Cω I_M ω].
   [[nodiscard]] State lyapunov_gradient(const State& x) const noexcept {
     State g;
-    g.template head<3>() = gains_.c_sigma * body_.mass() * x.template head<3>();
-    g.template tail<3>() = gains_.c_omega * (body_.inertia() * x.template tail<3>());
+    g.template head<3>() = gains().c_sigma * body().mass() * x.template head<3>();
+    g.template tail<3>() = gains().c_omega * (body().inertia() * x.template tail<3>());
     return g;
   }
 
   /// Eq. (31): u_σ = −(1/ρu²) Cσ σ (31a), u_ω = −(1/ρu²) Cω ω (31b).
-  [[nodiscard]] Control control(const State& x) const noexcept {
-    const Scalar k = Scalar(1) / (weights_.rho_u * weights_.rho_u);
+  [[nodiscard]] EIGEN_ALWAYS_INLINE Control control(const State& x) const noexcept {
+    const Scalar k = this->inverse_rho_u_squared();
     Control u;
-    u.template head<3>() = -k * gains_.c_sigma * x.template head<3>();
-    u.template tail<3>() = -k * gains_.c_omega * x.template tail<3>();
+    u.template head<3>() = -k * gains().c_sigma * x.template head<3>();
+    u.template tail<3>() = -k * gains().c_omega * x.template tail<3>();
     return u;
   }
 
-  /// h1ᵀh1 of Eq. (21): (ρσ/2) m_s σᵀσ + (ρω/2) ωᵀ I_M ω.
-  [[nodiscard]] Scalar performance_squared(const State& x) const noexcept {
-    const Vector3<Scalar> s = x.template head<3>(), w = x.template tail<3>();
-    return Scalar(0.5) * weights_.rho_sigma * body_.mass() * s.squaredNorm() +
-           Scalar(0.5) * weights_.rho_omega * w.dot(body_.inertia() * w);
-  }
-  /// h1 of Eq. (21), the tracking-performance measure.
-  [[nodiscard]] Scalar performance(const State& x) const noexcept {
-    using std::sqrt;
-    return sqrt(performance_squared(x));
+  /// h1ᵀh1 of Eq. (21): (ρσ/2) m_s σᵀσ + (ρω/2) ωᵀ I_M ω, all of it kinetic.
+  [[nodiscard]] EIGEN_ALWAYS_INLINE PerformanceParts<Scalar> performance(const State& x) const noexcept {
+    return {velocity_performance(body(), weights(), Vector3<Scalar>(x.template head<3>())) +
+                rate_performance(body(), weights(), Vector3<Scalar>(x.template tail<3>())),
+            Scalar(0)};
   }
 
-  /// f(x) of Eq. (19a): [−S(Ω0 + ω)σ + S(Σ0)ω; I_M⁻¹S(I_M Ω0)ω − I_M⁻¹S(Ω0 + ω)I_M ω].
-  [[nodiscard]] State drift(const State& x) const noexcept {
-    const Vector3<Scalar> s = x.template head<3>(), w = x.template tail<3>();
-    const Vector3<Scalar> total_rate = trim_.body_rate + w;
-    const Matrix3<Scalar>& im = body_.inertia();
-    State f;
-    f.template head<3>() = -cross(total_rate, s) + cross(trim_.velocity, w);
-    f.template tail<3>() = body_.inertia_inverse() * (cross(im * trim_.body_rate, w) - cross(total_rate, im * w));
-    return f;
-  }
+  /// f(x) of Eq. (19a): Eq. (14) at u = d = 0.
+  [[nodiscard]] State drift(const State& x) const noexcept { return dynamics(x, Control::Zero(), Disturbance::Zero()); }
 
   /// g1 = g2 of Eq. (19b): diag(m_s⁻¹ I3, I_M⁻¹).
-  [[nodiscard]] InputMatrix input_matrix() const noexcept {
-    InputMatrix g = InputMatrix::Zero();
-    g.template topLeftCorner<3, 3>() = Matrix3<Scalar>::Identity() / body_.mass();
-    g.template bottomRightCorner<3, 3>() = body_.inertia_inverse();
-    return g;
-  }
+  [[nodiscard]] InputMatrix input_matrix() const noexcept { return velocity_rate_input_matrix(body()); }
 
-  /// Eq. (16): dx/dt = f(x) + g1 d + g2 u (the exact nonlinear Eq. 14 about trim).
+  /// Eq. (16): dx/dt = f(x) + g1 d + g2 u, the exact nonlinear Eq. (14) about the trim.
   [[nodiscard]] State dynamics(const State& x, const Control& u, const Disturbance& d) const noexcept {
-    State dx = drift(x);
-    dx.template head<3>() += (u.template head<3>() + d.template head<3>()) / body_.mass();
-    dx.template tail<3>() += body_.inertia_inverse() * (u.template tail<3>() + d.template tail<3>());
-    return dx;
+    return velocity_rate_dynamics(body(), trim(), x, Vector6<Scalar>(u + d));
   }
 
   /// Left-hand side of the HJPDI, Eq. (23) (= Eq. 5 with Eqs. 19, 21, 25), at state x.
-  /// For this mode it equals xᵀ M x exactly, with M of Eq. (28).
+  /// For this mode it equals xᵀ M x, with M of Eq. (28).
   [[nodiscard]] Scalar hjpdi(const State& x) const noexcept {
     const InputMatrix g = input_matrix();
-    return hjpdi_left_hand_side<Scalar, 6, 6>(lyapunov_gradient(x), drift(x), g, g, performance_squared(x), weights_);
+    return hjpdi_left_hand_side<Scalar, 6, 6>(lyapunov_gradient(x), drift(x), g, g, performance(x).squared(),
+                                              weights());
   }
 
   /// The certificate matrix M of Eq. (28):
   ///   M11 = [½(γ⁻² − ρu⁻²)Cσ² + ¼ m_s ρσ] I3,   M12 = ½ Cσ m_s S(Σ0),
   ///   M22 = −½ Cω [S(Ω0) I_M + I_M Sᵀ(Ω0)] + ½(γ⁻² − ρu⁻²)Cω² I3 + ¼ ρω I_M.
   [[nodiscard]] CertificateMatrix certificate_matrix() const noexcept {
-    const Scalar kappa = weights_.hjpdi_coefficient();
-    const Scalar m = body_.mass();
-    const Matrix3<Scalar>& im = body_.inertia();
-    const Matrix3<Scalar> s_rate = cross_product_matrix(trim_.body_rate);
+    const Scalar kappa = weights().hjpdi_coefficient();
+    const Scalar m = body().mass();
+    const Matrix3<Scalar>& im = body().inertia();
+    const Matrix3<Scalar> s_rate = cross_product_matrix(trim().body_rate);
     const Matrix3<Scalar> id = Matrix3<Scalar>::Identity();
+    const ControlGains<Scalar>& g = gains();
     CertificateMatrix mat;
     mat.template topLeftCorner<3, 3>() =
-        (Scalar(0.5) * kappa * gains_.c_sigma * gains_.c_sigma + Scalar(0.25) * m * weights_.rho_sigma) * id;
-    mat.template topRightCorner<3, 3>() = Scalar(0.5) * gains_.c_sigma * m * cross_product_matrix(trim_.velocity);
+        (Scalar(0.5) * kappa * g.c_sigma * g.c_sigma + Scalar(0.25) * m * weights().rho_sigma) * id;
+    mat.template topRightCorner<3, 3>() = Scalar(0.5) * g.c_sigma * m * cross_product_matrix(trim().velocity);
     mat.template bottomLeftCorner<3, 3>() = mat.template topRightCorner<3, 3>().transpose();
-    mat.template bottomRightCorner<3, 3>() = -Scalar(0.5) * gains_.c_omega * (s_rate * im + im * s_rate.transpose()) +
-                                             Scalar(0.5) * kappa * gains_.c_omega * gains_.c_omega * id +
-                                             Scalar(0.25) * weights_.rho_omega * im;
+    mat.template bottomRightCorner<3, 3>() = -Scalar(0.5) * g.c_omega * (s_rate * im + im * s_rate.transpose()) +
+                                             Scalar(0.5) * kappa * g.c_omega * g.c_omega * id +
+                                             Scalar(0.25) * weights().rho_omega * im;
     return mat;
   }
 
   /// M of Eq. (28) with λmax(M): negative ⇒ the HJPDI (23) holds at every x ≠ 0.
   [[nodiscard]] Certificate<Scalar, 6> certificate() const noexcept { return make_certificate(certificate_matrix()); }
+
+  /// λmax(M) as its smooth groups, with gradients in (Cσ, Cω) (for the designs). With
+  /// k = ½(ρu⁻² − γ⁻²): [Σ̂0; 0] is an eigenvector of M with eigenvalue a = ¼ m_s ρσ − k Cσ² (since
+  /// S(Σ0)ᵀΣ0 = 0); on its 5-dimensional complement M is a 5×5 matrix M_c, so λmax(M) =
+  /// max(a, λmax(M_c)). The gradient of λmax(M_c) is vᵀ(∂M/∂p)v (v the top eigenvector); where the
+  /// top eigenvalue of M_c is numerically multiple (never seen for the shipped vehicles) the mean
+  /// over that cluster is used and the group is flagged not simple. With Σ0 = 0, M = diag(a I3, M22).
+  [[nodiscard]] CertificateGroups<Scalar> certificate_groups() const noexcept {
+    CertificateGroups<Scalar> g;
+    const Scalar k = Scalar(-0.5) * weights().hjpdi_coefficient();
+    const Scalar cs = gains().c_sigma;
+    g.add(Scalar(0.25) * body().mass() * weights().rho_sigma - k * cs * cs, Scalar(-2) * k * cs, Scalar(0),
+          Scalar(0));
+    const CertificateMatrix m = certificate_matrix();
+    const Scalar speed = trim().velocity.norm();
+    if (speed > Scalar(0)) {
+      // Householder reflector H (symmetric, orthogonal) with H Σ̂0 = ∓e1; T = diag(H, I3). The
+      // complement of [Σ̂0; 0] is spanned by the columns 1..5 of T.
+      const Vector3<Scalar> unit = trim().velocity / speed;
+      Vector3<Scalar> v = unit;
+      v(0) += unit(0) >= Scalar(0) ? Scalar(1) : Scalar(-1);
+      Matrix6<Scalar> t = Matrix6<Scalar>::Identity();
+      t.template topLeftCorner<3, 3>() -= Scalar(2) * v * v.transpose() / v.squaredNorm();
+      const Matrix<Scalar, 6, 5> basis = t.template rightCols<5>();
+      add_top_eigen_group<5>(g, Matrix<Scalar, 5, 5>(basis.transpose() * m * basis), basis);
+    } else {
+      Matrix<Scalar, 6, 3> basis = Matrix<Scalar, 6, 3>::Zero();
+      basis.template bottomRows<3>().setIdentity();
+      add_top_eigen_group<3>(g, Matrix3<Scalar>(m.template bottomRightCorner<3, 3>()), basis);
+    }
+    return g;
+  }
 
   /// Eq. (29) via Eq. (10): M11 ≺ 0 (29a) and the Schur complement ≺ 0 (29b).
   [[nodiscard]] SchurComplementTest<Scalar> schur_test() const noexcept {
@@ -152,9 +174,7 @@ class VelocityBodyRateMode {
   /// Eq. (30a): Cσ > sqrt(m_s ρσ ρu² γ² / (2(γ² − ρu²))). +∞ when γ ≤ ρu.
   [[nodiscard]] static Scalar c_sigma_bound(const MassProperties<Scalar>& body,
                                             const DesignWeights<Scalar>& w) noexcept {
-    using std::sqrt;
-    if (!(w.gamma > w.rho_u)) return std::numeric_limits<Scalar>::infinity();
-    return sqrt(body.mass() * w.rho_sigma * w.bound_factor() / Scalar(2));
+    return velocity_gain_bound(body, w);
   }
 
   /// Eq. (30b): Cω > γ²ρu²/(γ² − ρu²) [‖Ω0‖‖I_M‖ + sqrt(Ω0ᵀΩ0 ‖I_M‖² + α(Cσ))], with
@@ -176,11 +196,49 @@ class VelocityBodyRateMode {
     return w.bound_factor() * (rate * norm_i + sqrt(rate * rate * norm_i * norm_i + alpha));
   }
 
+  /// The analytic bounds: Eq. (30a) for Cσ, Eq. (30b) for Cω at `at.c_sigma`; Cωε unused (0).
+  [[nodiscard]] static ControlGains<Scalar> gain_bounds(const MassProperties<Scalar>& body, const Trim<Scalar>& trim,
+                                                        const DesignWeights<Scalar>& w,
+                                                        const ControlGains<Scalar>& at) noexcept {
+    return {c_sigma_bound(body, w), c_omega_bound(body, trim, w, at.c_sigma), Scalar(0)};
+  }
+
+  using ModeData<Scalar>::body;
+  using ModeData<Scalar>::trim;
+  using ModeData<Scalar>::weights;
+  using ModeData<Scalar>::gains;
+
  private:
-  MassProperties<Scalar> body_;
-  Trim<Scalar> trim_;
-  DesignWeights<Scalar> weights_;
-  ControlGains<Scalar> gains_;
+  using ModeData<Scalar>::ModeData;
+
+  /// λmax of the block `mc` of M (M in the coordinates `basis`) and its gradient.
+  template <int N>
+  void add_top_eigen_group(CertificateGroups<Scalar>& g, const Matrix<Scalar, N, N>& mc,
+                           const Matrix<Scalar, 6, N>& basis) const noexcept {
+    using std::abs;
+    const detail::SymmetricEigenSystem<Scalar, N> es = detail::symmetric_eigen_system(mc);
+    const Scalar top = es.values(N - 1);
+    if (top != top) {
+      g.add(top, top, top, top);
+      return;
+    }
+    const Scalar k = Scalar(-0.5) * weights().hjpdi_coefficient();
+    const Matrix3<Scalar> s_velocity = cross_product_matrix(trim().velocity);
+    const Matrix3<Scalar> s_rate_inertia = cross_product_matrix(trim().body_rate) * body().inertia();
+    // The cluster of eigenvalues within a relative 1e-9 of the top: their gradients averaged.
+    const Scalar tolerance = Scalar(1e-9) * (Scalar(1) + abs(top));
+    Scalar d_sigma(0), d_omega(0);
+    int members = 0;
+    for (int j = N - 1; j >= 0 && top - es.values(j) <= tolerance; --j) {
+      const Vector6<Scalar> w = basis * es.vectors.col(j);  // the eigenvector in [σ; ω] coordinates
+      const Vector3<Scalar> w1 = w.template head<3>(), w2 = w.template tail<3>();
+      // ∂M/∂Cσ = [[−2kCσ I3, ½ m_s S(Σ0)], [·, 0]],  ∂M/∂Cω = [[0, 0], [0, −½(S(Ω0)I_M + I_M Sᵀ(Ω0)) − 2kCω I3]].
+      d_sigma += Scalar(-2) * k * gains().c_sigma * w1.squaredNorm() + body().mass() * w1.dot(s_velocity * w2);
+      d_omega += -w2.dot(s_rate_inertia * w2) - Scalar(2) * k * gains().c_omega * w2.squaredNorm();
+      ++members;
+    }
+    g.add(top, d_sigma / Scalar(members), d_omega / Scalar(members), Scalar(0), members == 1);
+  }
 };
 
 using VelocityBodyRateModed = VelocityBodyRateMode<double>;

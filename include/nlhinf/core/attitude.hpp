@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "nlhinf/core/constants.hpp"
 #include "nlhinf/core/cross_product.hpp"
 #include "nlhinf/core/status.hpp"
 #include "nlhinf/detail/finite.hpp"
@@ -88,7 +89,8 @@ template <class Scalar>
 /// Quaternion kinematics of Eq. (34): dε/dt = ½ [η I3 + S(ε)] ω (34a), dη/dt = −½ εᵀω (34b).
 /// Returns dq/dt = [dη/dt; dε/dt] for the body rate ω (rad/s).
 template <class Scalar>
-[[nodiscard]] Quaternion<Scalar> quaternion_rate(const Quaternion<Scalar>& q, const Vector3<Scalar>& omega) noexcept {
+[[nodiscard]] EIGEN_ALWAYS_INLINE Quaternion<Scalar> quaternion_rate(const Quaternion<Scalar>& q,
+                                                         const Vector3<Scalar>& omega) noexcept {
   const Scalar eta = q(0);
   const Vector3<Scalar> eps = q.template tail<3>();
   Quaternion<Scalar> dq;
@@ -121,15 +123,20 @@ template <class Scalar>
 /// zero or non-finite quaternion instead of producing NaN.
 template <class Scalar>
 [[nodiscard]] Result<Quaternion<Scalar>> normalize_quaternion(const Quaternion<Scalar>& q) noexcept {
-  Result<Quaternion<Scalar>> r;
   const Scalar n = q.norm();
-  if (!detail::all_finite(q) || !(n > Scalar(0))) {
-    r.status = Status::zero_quaternion;
-    r.value = identity_quaternion<Scalar>();
-    return r;
-  }
-  r.value = q / n;
-  return r;
+  if (!detail::all_finite(q) || !(n > Scalar(0))) return Status::zero_quaternion;
+  return Quaternion<Scalar>(q / n);
 }
+
+/// The quaternion of 3-2-1 Euler angles given in degrees (roll φ, pitch θ, yaw ψ), as scenario
+/// files write them.
+template <class Scalar>
+[[nodiscard]] Quaternion<Scalar> quaternion_from_euler_degrees(const Vector3<Scalar>& degrees) noexcept {
+  const Vector3<Scalar> rad = degrees * Constants<Scalar>::radians_per_degree();
+  return quaternion_from_euler(Euler321<Scalar>{rad(0), rad(1), rad(2)});
+}
+
+using Euler321d = Euler321<double>;
+using Euler321f = Euler321<float>;
 
 }  // namespace nlhinf

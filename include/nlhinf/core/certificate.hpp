@@ -56,6 +56,39 @@ template <class Scalar, int N>
   return Certificate<Scalar, N>{m, detail::largest_eigenvalue(m)};
 }
 
+/// λmax of a certificate as the maximum of a few smooth pieces ("groups"), each with its gradient
+/// in the gains (Cσ, Cω, Cωε): λmax is not differentiable where two eigenvalues cross, and the
+/// paper's certificates have repeated eigenvalues by construction (M11 = a I3, A22 = e I3, ...);
+/// each mode's structure separates them exactly (its certificate_groups()). What makes a
+/// gradient-based gain design well posed (nlhinf::design).
+template <class Scalar>
+struct CertificateGroups {
+  static constexpr int capacity = 3;
+  int count = 0;                                 ///< number of groups (1 to 3)
+  Scalar value[capacity] = {};                   ///< each group's eigenvalue
+  Scalar gradient[capacity][3] = {};             ///< ∂value[i]/∂(Cσ, Cω, Cωε)[j]
+  bool simple[capacity] = {true, true, true};  ///< false: numerically multiple eigenvalue (cluster-mean gradient)
+
+  /// λmax of the certificate = the largest group (NaN if any group is NaN).
+  [[nodiscard]] Scalar lambda_max() const noexcept {
+    Scalar m = -std::numeric_limits<Scalar>::infinity();
+    for (int i = 0; i < count; ++i) {
+      if (value[i] != value[i]) return value[i];
+      if (value[i] > m) m = value[i];
+    }
+    return m;
+  }
+  /// Appends a group: its value and gradient in (Cσ, Cω, Cωε).
+  void add(Scalar v, Scalar d_sigma, Scalar d_omega, Scalar d_omega_eps, bool is_simple = true) noexcept {
+    const int i = count++;
+    value[i] = v;
+    gradient[i][0] = d_sigma;
+    gradient[i][1] = d_omega;
+    gradient[i][2] = d_omega_eps;
+    simple[i] = is_simple;
+  }
+};
+
 /// Outcome of the Schur-complement test of Eq. (10) on [[M11, M12], [M12ᵀ, M22]].
 template <class Scalar>
 struct SchurComplementTest {

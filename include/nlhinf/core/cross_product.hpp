@@ -20,15 +20,19 @@ template <class Derived>
   return s;
 }
 
-/// K × J = S(K) J (Eq. 7), written out so the core needs only <Eigen/Core>.
-/// Forced inline: gcc otherwise keeps it out of line, which doubled the closed-loop RHS cost.
+/// K × J = S(K) J (Eq. 7), written out so the core needs only <Eigen/Core>. The one cross product
+/// of nlhinf: every equation that has one (Eqs. 12, 14, 34, 56) calls this. Always inlined (gcc
+/// otherwise keeps it out of line, which doubled the cost of the closed-loop right-hand side).
 template <class DerivedK, class DerivedJ>
-[[nodiscard]] EIGEN_STRONG_INLINE Vector3<typename DerivedK::Scalar> cross(
-    const Eigen::MatrixBase<DerivedK>& k_in, const Eigen::MatrixBase<DerivedJ>& j_in) noexcept {
+[[nodiscard]] EIGEN_ALWAYS_INLINE Vector3<typename DerivedK::Scalar> cross(const Eigen::MatrixBase<DerivedK>& k_in,
+                                                                          const Eigen::MatrixBase<DerivedJ>& j_in) noexcept {
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(DerivedK, 3)
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(DerivedJ, 3)
   using Scalar = typename DerivedK::Scalar;
-  const Vector3<Scalar> k = k_in, j = j_in;  // evaluate expressions (e.g. I_M ω) once
+  // Expressions (e.g. I_M ω) are evaluated once; plain vectors are read in place (a copy of them
+  // made gcc spill both to the stack, +90 % on the closed-loop right-hand side).
+  const auto& k = k_in.derived().eval();
+  const auto& j = j_in.derived().eval();
   return Vector3<Scalar>(k(1) * j(2) - k(2) * j(1), k(2) * j(0) - k(0) * j(2), k(0) * j(1) - k(1) * j(0));
 }
 

@@ -49,46 +49,48 @@ template <class Scalar>
 }
 }  // namespace detail
 
+/// The rule a mass obeys: finite (non_finite_input) and > 0 (non_positive_mass).
+template <class Scalar>
+[[nodiscard]] Status validate_mass(Scalar mass) noexcept {
+  if (!detail::is_finite(mass)) return Status::non_finite_input;
+  if (!(mass > Scalar(0))) return Status::non_positive_mass;
+  return Status::ok;
+}
+
 /// Validated mass properties: mass m_s > 0 and I_M symmetric positive definite.
 /// Construct with MassProperties::create, which never fails silently.
 template <class Scalar>
 class MassProperties {
  public:
-  /// Unit mass and unit inertia: valid, used as the placeholder of a failed Result.
+  /// Unit mass and unit inertia (a valid vehicle).
   MassProperties() noexcept
       : mass_(1), inertia_(Matrix3<Scalar>::Identity()), inertia_inverse_(Matrix3<Scalar>::Identity()),
         inertia_norm_(1) {}
 
-  /// Validates mass > 0 and I_M = I_Mᵀ ≻ 0 (symmetry to a relative 64 ε, as data is rounded).
+  /// Validates mass > 0 and I_M = I_Mᵀ ≻ 0 (symmetry to a relative 64 ε, as data is rounded), and
+  /// refuses an I_M whose smallest eigenvalue is below conditioning_limit() times its largest
+  /// (inertia_ill_conditioned: I_M⁻¹ would be rounding noise).
   [[nodiscard]] static Result<MassProperties> create(Scalar mass, const Matrix3<Scalar>& inertia) noexcept {
-    using std::abs;
-    Result<MassProperties> r;
-    if (!detail::is_finite(mass) || !detail::all_finite(inertia)) {
-      r.status = Status::non_finite_input;
-      return r;
-    }
-    if (!(mass > Scalar(0))) {
-      r.status = Status::non_positive_mass;
-      return r;
-    }
+    if (const Status s = validate_mass(mass); s != Status::ok) return s;
+    if (!detail::all_finite(inertia)) return Status::non_finite_input;
     const Scalar scale = inertia.cwiseAbs().maxCoeff();
     const Scalar asymmetry = (inertia - inertia.transpose()).cwiseAbs().maxCoeff();
-    if (asymmetry > Scalar(64) * std::numeric_limits<Scalar>::epsilon() * scale) {
-      r.status = Status::inertia_not_symmetric;
-      return r;
-    }
+    if (asymmetry > Scalar(64) * std::numeric_limits<Scalar>::epsilon() * scale) return Status::inertia_not_symmetric;
     const Matrix3<Scalar> symmetric = Scalar(0.5) * (inertia + inertia.transpose());
     const Vector3<Scalar> eig = detail::symmetric_eigenvalues(symmetric);
-    // Positive definite, and not so ill-conditioned that I_M⁻¹ is meaningless.
-    if (!(eig(0) > Scalar(16) * std::numeric_limits<Scalar>::epsilon() * eig(2))) {
-      r.status = Status::inertia_not_positive_definite;
-      return r;
-    }
-    r.value.mass_ = mass;
-    r.value.inertia_ = symmetric;
-    r.value.inertia_inverse_ = detail::inverse3(symmetric);
-    r.value.inertia_norm_ = eig(2);
-    return r;
+    if (!(eig(0) > Scalar(0))) return Status::inertia_not_positive_definite;
+    if (!(eig(0) > conditioning_limit() * eig(2))) return Status::inertia_ill_conditioned;
+    MassProperties m;
+    m.mass_ = mass;
+    m.inertia_ = symmetric;
+    m.inertia_inverse_ = detail::inverse3(symmetric);
+    m.inertia_norm_ = eig(2);
+    return m;
+  }
+
+  /// The smallest ratio of I_M's smallest to largest eigenvalue create() accepts: 16 ε.
+  [[nodiscard]] static constexpr Scalar conditioning_limit() noexcept {
+    return Scalar(16) * std::numeric_limits<Scalar>::epsilon();
   }
 
   /// From printed moments and products of inertia (ERRATA 9 sign convention).
@@ -117,6 +119,8 @@ class MassProperties {
   Scalar inertia_norm_;
 };
 
+using InertiaComponentsd = InertiaComponents<double>;
+using InertiaComponentsf = InertiaComponents<float>;
 using MassPropertiesd = MassProperties<double>;
 using MassPropertiesf = MassProperties<float>;
 

@@ -1,49 +1,116 @@
 #pragma once
 /// @file
-/// A small fixed-size matrix exponential (scaling and squaring with a Taylor approximant) and the
-/// exact discretization of ẋ = A x + B n for an input n held constant over each sample interval
-/// (Van Loan, "Computing integrals involving the matrix exponential", IEEE TAC 23(3), 1978).
-/// Allocation-free, noexcept, <Eigen/Core> only, and built from +, −, × and ÷ alone, so the result
-/// does not depend on libm (see gust/portable_math.hpp).
+/// The matrix exponential and its φ-functions, φ0(M) = e^M, φ_{k+1}(M) = Σ_j M^j/(j + k + 1)!, for
+/// small fixed-size matrices: the one implementation behind the exact discretization of the gust
+/// filters (Van Loan, "Computing integrals involving the matrix exponential", IEEE TAC 23(3),
+/// 1978: Γ = Δt φ1(AΔt) B) and the exponential integrators of nlhinf::sim. Allocation-free,
+/// noexcept, <Eigen/Core> only, and built from +, −, × and ÷ alone, so the result does not depend
+/// on libm (gust/portable_math.hpp). A setup computation: plain loops, which compile in a fraction
+/// of the time of Eigen's product expressions.
 
+#include <array>
+#include <cmath>
 #include <limits>
 
 #include "nlhinf/core/types.hpp"
-#include "nlhinf/detail/finite.hpp"
 
 namespace nlhinf {
 
-/// e^X for a fixed-size square X.
-///
-/// Scaling and squaring (Moler & Van Loan, "Nineteen dubious ways ...", SIAM Rev. 2003, method 3):
-/// s halvings bring ‖X/2^s‖₁ ≤ 1, then the degree-18 Taylor polynomial T(Y) = Σ_{k≤18} Y^k/k!
-/// (Horner form; truncation ≤ Σ_{k≥19} 1/k! < 9e-18, i.e. < 2.5e-17 relative since
-/// ‖e^Y‖ ≥ 1/‖e^{−Y}‖ ≥ e^{−1}), then
-/// e^X = T(Y)^{2^s}. Halving is exact (powers of two). A non-finite X gives a matrix of NaN.
+/// φ_0 … φ_K of a matrix M and of M/2.
+template <class Scalar, int N, int K>
+struct PhiFunctions {
+  using Square = Matrix<Scalar, N, N>;
+  std::array<Square, K + 1> at_full{};  ///< φ_k(M), k = 0 … K
+  std::array<Square, K + 1> at_half{};  ///< φ_k(M/2)
+  bool finite = false;                  ///< false when M holds a NaN or infinity (then nothing is computed)
+};
+
+/// φ_0 … φ_K of M and of M/2 by scaling and squaring (Skaflestad & Wright, "The scaling and
+/// modified squaring method for matrix functions related to the exponential", Appl. Numer. Math.
+/// 59, 2009): s ≥ 1 halvings bring Y = M/2^s to ‖Y‖₁ ≤ 1; φ_K(Y) by its degree-18 Taylor
+/// polynomial (Horner form; truncation < 1/19! relative); φ_k(Y) = I/k! + Y φ_{k+1}(Y) for
+/// k = K − 1, …, 0; then s doublings
+///   φ_k(2Z) = 2^−k [φ0(Z) φ_k(Z) + Σ_{j=1..k} φ_j(Z)/(k − j)!],
+/// the one before last giving the values at M/2. Halving is exact (powers of two).
+template <int K, class Scalar, int N>
+[[nodiscard]] PhiFunctions<Scalar, N, K> phi_functions(const Matrix<Scalar, N, N>& m) noexcept {
+  static_assert(K >= 0 && K < 16, "phi_functions: 0 <= K < 16");
+  using Square = Matrix<Scalar, N, N>;
+  PhiFunctions<Scalar, N, K> out;
+  if constexpr (N == 0) {
+    (void)m;
+    out.finite = true;
+    return out;
+  } else {
+    Scalar norm(0);  // ‖M‖₁
+    for (int j = 0; j < N; ++j) {
+      Scalar column(0);
+      for (int i = 0; i < N; ++i) {
+        if (!std::isfinite(static_cast<double>(m(i, j)))) return out;
+        column += m(i, j) < Scalar(0) ? -m(i, j) : m(i, j);
+      }
+      norm = column > norm ? column : norm;
+    }
+    int s = 1;
+    Scalar scale = Scalar(0.5);
+    while (norm * scale > Scalar(1) && s < 2100) {  // 2100 > every finite exponent
+      scale *= Scalar(0.5);
+      ++s;
+    }
+    const auto multiply = [](const Square& a, const Square& b, Square& product) noexcept {
+      for (int i = 0; i < N; ++i)
+        for (int j = 0; j < N; ++j) {
+          Scalar sum(0);
+          for (int k = 0; k < N; ++k) sum += a(i, k) * b(k, j);
+          product(i, j) = sum;
+        }
+    };
+    Square y = Square::Zero(), t = Square::Zero();
+    for (int i = 0; i < N; ++i)
+      for (int j = 0; j < N; ++j) y(i, j) = m(i, j) * scale;
+    std::array<Scalar, K + 1> factorial{};  // k!
+    factorial[0] = Scalar(1);
+    for (int k = 1; k <= K; ++k) factorial[k] = factorial[k - 1] * Scalar(k);
+    std::array<Square, K + 1>& phi = out.at_full;  // φ_k(Y), doubled in place
+    constexpr int degree = 18;
+    // φ_K(Y) = (1/K!) (I + Y/(K + 1) (I + Y/(K + 2) (… (I + Y/(K + degree))))).
+    phi[K] = Square::Identity();
+    for (int j = degree; j >= 1; --j) {
+      multiply(y, phi[K], t);
+      for (int i = 0; i < N; ++i)
+        for (int l = 0; l < N; ++l) phi[K](i, l) = (i == l ? Scalar(1) : Scalar(0)) + t(i, l) / Scalar(j + K);
+    }
+    for (int i = 0; i < N; ++i)
+      for (int l = 0; l < N; ++l) phi[K](i, l) /= factorial[K];
+    for (int k = K - 1; k >= 0; --k) {  // φ_k(Y) = I/k! + Y φ_{k+1}(Y)
+      multiply(y, phi[k + 1], t);
+      for (int i = 0; i < N; ++i)
+        for (int l = 0; l < N; ++l) phi[k](i, l) = (i == l ? Scalar(1) / factorial[k] : Scalar(0)) + t(i, l);
+    }
+    std::array<Square, K + 1> old{};
+    for (int step = 0; step < s; ++step) {
+      if (step + 1 == s) out.at_half = phi;
+      old = phi;
+      for (int k = K; k >= 0; --k) {
+        multiply(old[0], old[k], t);
+        for (int j = 1; j <= k; ++j)
+          for (int i = 0; i < N; ++i)
+            for (int l = 0; l < N; ++l) t(i, l) += old[j](i, l) / factorial[k - j];
+        for (int i = 0; i < N; ++i)
+          for (int l = 0; l < N; ++l) phi[k](i, l) = t(i, l) / Scalar(1 << k);
+      }
+    }
+    out.finite = true;
+    return out;
+  }
+}
+
+/// e^X for a fixed-size square X (φ0 of phi_functions); a matrix of NaN when X is not finite.
 template <class Scalar, int N>
 [[nodiscard]] Matrix<Scalar, N, N> matrix_exponential(const Matrix<Scalar, N, N>& x) noexcept {
-  using M = Matrix<Scalar, N, N>;
-  if (!detail::all_finite(x)) return M::Constant(std::numeric_limits<Scalar>::quiet_NaN());
-  Scalar norm = x.cwiseAbs().colwise().sum().maxCoeff();  // ‖X‖₁
-  int squarings = 0;
-  Scalar scale = Scalar(1);
-  while (norm * scale > Scalar(1) && squarings < 2100) {  // 2100 > every finite exponent
-    scale *= Scalar(0.5);
-    ++squarings;
-  }
-  const M y = x * scale;
-  constexpr int degree = 18;
-  // T = I + Y(I + Y/2 (I + Y/3 (… (I + Y/18)))).
-  M t = M::Identity() + y / Scalar(degree);
-  for (int k = degree - 1; k >= 1; --k) {
-    const M yt = y * t;
-    t = M::Identity() + yt / Scalar(k);
-  }
-  for (int i = 0; i < squarings; ++i) {
-    const M t2 = t * t;
-    t = t2;
-  }
-  return t;
+  const PhiFunctions<Scalar, N, 0> phi = phi_functions<0>(x);
+  if (!phi.finite) return Matrix<Scalar, N, N>::Constant(std::numeric_limits<Scalar>::quiet_NaN());
+  return phi.at_full[0];
 }
 
 /// Φ and Γ of the held-input discretization: with n constant on [kΔt, (k+1)Δt),
@@ -51,21 +118,24 @@ template <class Scalar, int N>
 template <class Scalar, int N, int M>
 struct HeldInputDiscretization {
   Matrix<Scalar, N, N> phi;    ///< Φ = e^{AΔt}
-  Matrix<Scalar, N, M> gamma;  ///< Γ = ∫₀^Δt e^{Aτ} dτ B
+  Matrix<Scalar, N, M> gamma;  ///< Γ = ∫₀^Δt e^{Aτ} dτ B = Δt φ1(AΔt) B
 };
 
-/// Van Loan (1978), Theorem 1 with C = 0: exp([[A, B], [0, 0]] Δt) = [[Φ, Γ], [0, I]].
+/// The exact discretization of ẋ = A x + B n for n held over Δt = `sample_time` (Van Loan 1978,
+/// Theorem 1 with C = 0, through φ1); NaN when A Δt is not finite.
 template <class Scalar, int N, int M>
 [[nodiscard]] HeldInputDiscretization<Scalar, N, M> discretize_held_input(const Matrix<Scalar, N, N>& a,
                                                                           const Matrix<Scalar, N, M>& b,
                                                                           Scalar sample_time) noexcept {
-  Matrix<Scalar, N + M, N + M> block = Matrix<Scalar, N + M, N + M>::Zero();
-  block.template topLeftCorner<N, N>() = a * sample_time;
-  block.template topRightCorner<N, M>() = b * sample_time;
-  const Matrix<Scalar, N + M, N + M> e = matrix_exponential(block);
+  const PhiFunctions<Scalar, N, 1> phi = phi_functions<1>(Matrix<Scalar, N, N>(a * sample_time));
   HeldInputDiscretization<Scalar, N, M> d;
-  d.phi = e.template topLeftCorner<N, N>();
-  d.gamma = e.template topRightCorner<N, M>();
+  if (!phi.finite) {
+    d.phi.setConstant(std::numeric_limits<Scalar>::quiet_NaN());
+    d.gamma.setConstant(std::numeric_limits<Scalar>::quiet_NaN());
+    return d;
+  }
+  d.phi = phi.at_full[0];
+  d.gamma = sample_time * (phi.at_full[1] * b);
   return d;
 }
 

@@ -3,6 +3,9 @@
 /// Normalization of Sec. VII.B (Eqs. 57-58, ERRATA 10): reference mass m_s, length
 /// r_g = sqrt(‖I_M‖/m_s), speed U0 and time r_g/U0. Barred quantities are dimensionless.
 
+#include <cmath>
+#include <limits>
+
 #include "nlhinf/core/assert.hpp"
 #include "nlhinf/core/gains.hpp"
 #include "nlhinf/core/mass_properties.hpp"
@@ -10,28 +13,52 @@
 
 namespace nlhinf {
 
+/// The rule a reference speed U0 obeys: finite (non_finite_input) and > 0 (non_positive_speed).
+template <class Scalar>
+[[nodiscard]] Status validate_speed(Scalar speed) noexcept {
+  if (!detail::is_finite(speed)) return Status::non_finite_input;
+  if (!(speed > Scalar(0))) return Status::non_positive_speed;
+  return Status::ok;
+}
+
 /// Scale factors between physical and normalized quantities: physical = scale × normalized.
 template <class Scalar>
 class Normalization {
  public:
+  /// Unit scales: physical = normalized.
   Normalization() noexcept : mass_(1), length_(1), speed_(1) {}
 
   /// From the vehicle and the reference speed U0 (the trim U0, or the rotor tip speed in hover).
+  /// Statuses: non_finite_input, non_positive_speed, and scale_not_representable when a scale of
+  /// Sec. VII.B (r_g, r_g/U0, the force, moment and gain scales) or the normalized vehicle is not
+  /// a finite, normal number of `Scalar` (m_s = 1e-308 makes r_g overflow).
   [[nodiscard]] static Result<Normalization> create(const MassProperties<Scalar>& body,
                                                     Scalar reference_speed) noexcept {
-    Result<Normalization> r;
-    if (!detail::is_finite(reference_speed)) {
-      r.status = Status::non_finite_input;
-      return r;
-    }
-    if (!(reference_speed > Scalar(0))) {
-      r.status = Status::non_positive_speed;
-      return r;
-    }
-    r.value.mass_ = body.mass();
-    r.value.length_ = body.radius_of_gyration();
-    r.value.speed_ = reference_speed;
-    return r;
+    if (const Status s = validate_speed(reference_speed); s != Status::ok) return s;
+    Normalization n;
+    n.mass_ = body.mass();
+    n.length_ = body.radius_of_gyration();
+    n.speed_ = reference_speed;
+    const auto usable = [](Scalar x) {
+      using std::abs;
+      return detail::is_finite(x) && abs(x) >= std::numeric_limits<Scalar>::min();
+    };
+    for (const Scalar x : {n.length(), n.time(), n.rate(), n.force(), n.moment(), n.inertia(), n.gain_sigma(),
+                           n.gain_omega(), n.gain_omega_eps(), n.gain_eta()})
+      if (!usable(x)) return Status::scale_not_representable;
+    if (!MassProperties<Scalar>::create(body.mass() / n.mass(), Matrix3<Scalar>(body.inertia() / n.inertia())).ok())
+      return Status::scale_not_representable;
+    return n;
+  }
+
+  /// The same, and the normalized trim (Σ̄0, Ω̄0) must be finite too (scale_not_representable).
+  [[nodiscard]] static Result<Normalization> create(const MassProperties<Scalar>& body, const Trim<Scalar>& trim,
+                                                    Scalar reference_speed) noexcept {
+    Result<Normalization> n = create(body, reference_speed);
+    if (!n.ok() || !trim.finite()) return n.ok() ? Status::non_finite_input : n.status();
+    const Trim<Scalar> bar = n.value().normalize(trim);
+    if (!bar.finite()) return Status::scale_not_representable;
+    return n;
   }
 
   [[nodiscard]] Scalar mass() const noexcept { return mass_; }      ///< m_s
@@ -63,9 +90,7 @@ class Normalization {
   /// this normalization was made from: a valid I_M divided by its own positive norm stays symmetric
   /// positive definite with the same condition number.
   [[nodiscard]] MassProperties<Scalar> normalize(const MassProperties<Scalar>& body) const noexcept {
-    const auto r = MassProperties<Scalar>::create(body.mass() / mass_, body.inertia() / inertia());
-    NLHINF_ASSERT(r.ok());
-    return r.value;
+    return MassProperties<Scalar>::create(body.mass() / mass_, Matrix3<Scalar>(body.inertia() / inertia())).value();
   }
   /// Σ̄0 = Σ0/U0, Ω̄0 = Ω0 r_g/U0.
   [[nodiscard]] Trim<Scalar> normalize(const Trim<Scalar>& trim) const noexcept {

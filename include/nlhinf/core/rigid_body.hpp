@@ -18,6 +18,9 @@ struct Trim {
   [[nodiscard]] bool finite() const noexcept { return detail::all_finite(velocity) && detail::all_finite(body_rate); }
 };
 
+using Trimd = Trim<double>;
+using Trimf = Trim<float>;
+
 /// Time derivative of the translational and rotational velocities.
 template <class Scalar>
 struct RigidBodyRates {
@@ -49,23 +52,57 @@ template <class Scalar>
   return cross(trim.body_rate, body.inertia() * trim.body_rate);
 }
 
-/// Eq. (14): dynamics of the deviations σ = Σ − Σ0, ω = Ω − Ω0 under control u_σ, u_ω
-/// (deviations from the trim force and moment) and disturbance d_σ, d_ω:
+/// Eq. (14): the dynamics of the deviations σ = Σ − Σ0, ω = Ω − Ω0 about one trim, under the
+/// force u_σ + d_σ and moment u_ω + d_ω (control plus disturbance, deviations from the trim force
+/// and moment):
 ///   dσ/dt = −S(ω)σ − S(Ω0)σ − S(ω)Σ0 + (u_σ + d_σ)/m_s                               (14a)
 ///   dω/dt = −I_M⁻¹[S(ω)I_M ω + S(ω)I_M Ω0 + S(Ω0)I_M ω] + I_M⁻¹(u_ω + d_ω)            (14b)
+/// evaluated, with the total rate Ω = Ω0 + ω, as
+///   dσ/dt = −Ω × σ − ω × Σ0 + (u_σ + d_σ)/m_s,   dω/dt = I_M⁻¹[u_ω + d_ω − Ω × I_M Ω + Ω0 × I_M Ω0]
+/// (the same equation regrouped: three cross products instead of five, the fastest form). The
+/// moment terms cancel to an absolute ε|Ω0|²‖I_M‖ as ω → 0 (relative accuracy of dω/dt is lost
+/// only where dω/dt itself is that small: 1e-12 of it at |ω| = 1e-4 rad/s on the F-16; the trim
+/// stays an exact equilibrium). The one home of Eq. (14): every mode's drift and the closed-loop
+/// simulation evaluate it here. What does not change with the state (1/m_s, the trim moment
+/// Ω0 × I_M Ω0) is computed once, at construction.
+template <class Scalar>
+class PerturbationDynamics {
+ public:
+  PerturbationDynamics(const MassProperties<Scalar>& body, const Trim<Scalar>& trim) noexcept
+      : body_(body), trim_(trim), inverse_mass_(Scalar(1) / body.mass()), trim_moment_(trim_moment(body, trim)) {}
+
+  [[nodiscard]] const MassProperties<Scalar>& body() const noexcept { return body_; }
+  [[nodiscard]] const Trim<Scalar>& trim() const noexcept { return trim_; }
+
+  /// dσ/dt, dω/dt of Eq. (14) at σ, ω under the total force deviation `force` = u_σ + d_σ and moment
+  /// deviation `moment` = u_ω + d_ω (lbf and ft·lbf, or N and N·m).
+  [[nodiscard]] EIGEN_ALWAYS_INLINE RigidBodyRates<Scalar> operator()(const Vector3<Scalar>& sigma,
+                                                                      const Vector3<Scalar>& omega,
+                                                                      const Vector3<Scalar>& force,
+                                                                      const Vector3<Scalar>& moment) const noexcept {
+    const Vector3<Scalar> rate = trim_.body_rate + omega;  // Ω
+    RigidBodyRates<Scalar> d;
+    d.velocity = force * inverse_mass_ - cross(rate, sigma) - cross(omega, trim_.velocity);  // Eq. (14a)
+    const Vector3<Scalar> angular_momentum = body_.inertia().lazyProduct(rate);  // I_M Ω
+    const Vector3<Scalar> net = moment - cross(rate, angular_momentum) + trim_moment_;
+    d.body_rate = body_.inertia_inverse().lazyProduct(net);  // Eq. (14b)
+    return d;
+  }
+
+ private:
+  MassProperties<Scalar> body_;
+  Trim<Scalar> trim_;
+  Scalar inverse_mass_;
+  Vector3<Scalar> trim_moment_;  ///< Ω0 × I_M Ω0
+};
+
+/// Eq. (14) at one state (PerturbationDynamics, for a single evaluation).
 template <class Scalar>
 [[nodiscard]] RigidBodyRates<Scalar> perturbation_dynamics(const MassProperties<Scalar>& body, const Trim<Scalar>& trim,
                                                            const Vector3<Scalar>& sigma, const Vector3<Scalar>& omega,
                                                            const Vector3<Scalar>& force,
                                                            const Vector3<Scalar>& moment) noexcept {
-  const Matrix3<Scalar>& im = body.inertia();
-  const Vector3<Scalar>& v0 = trim.velocity;
-  const Vector3<Scalar>& w0 = trim.body_rate;
-  RigidBodyRates<Scalar> d;
-  d.velocity = -cross(omega, sigma) - cross(w0, sigma) - cross(omega, v0) + force / body.mass();  // Eq. (14a)
-  d.body_rate = body.inertia_inverse() *
-                (moment - cross(omega, im * omega) - cross(omega, im * w0) - cross(w0, im * omega));  // Eq. (14b)
-  return d;
+  return PerturbationDynamics<Scalar>(body, trim)(sigma, omega, force, moment);
 }
 
 /// ẋ = A x + B1 d + B2 u with x = [σ; ω], d = [d_σ; d_ω], u = [u_σ; u_ω] (Eq. 15).
@@ -94,5 +131,8 @@ template <class Scalar>
   lin.b2 = lin.b1;
   return lin;
 }
+
+using Linearizationd = Linearization<double>;
+using Linearizationf = Linearization<float>;
 
 }  // namespace nlhinf

@@ -3,6 +3,11 @@
 /// Status codes of the real-time core. Nothing in the core throws: a function that can fail
 /// returns a Status, or a Result<T> that carries one (Eigen's ComputationInfo style).
 
+#include <optional>
+#include <utility>
+
+#include "nlhinf/core/assert.hpp"
+
 namespace nlhinf {
 
 /// Why a core computation refused its input (or `ok`).
@@ -12,7 +17,9 @@ enum class Status {
   non_positive_mass,              ///< mass must be > 0
   inertia_not_symmetric,          ///< I_M must equal its transpose
   inertia_not_positive_definite,  ///< I_M must be symmetric positive definite
+  inertia_ill_conditioned,        ///< I_M is positive definite but numerically singular (MassProperties)
   non_positive_speed,             ///< the normalization reference speed must be > 0
+  scale_not_representable,        ///< a scale of the normalization (Sec. VII.B) over- or underflows
   non_positive_weight,            ///< every ρ (and γ) must be > 0
   gamma_not_above_rho_u,          ///< γ ≤ ρu: Eqs. (30), (43), (49), (53) have no solution
   non_positive_gain,              ///< E > 0 needs every gain > 0 (Eqs. 25, 39, 44, 47, 51)
@@ -25,6 +32,7 @@ enum class Status {
   negative_intensity,             ///< a gust intensity σ must be ≥ 0
   non_positive_correlation_time,  ///< a Gauss–Markov correlation time τ must be > 0
   non_positive_limit,             ///< a saturation limit must be > 0 (+∞ = that axis unlimited)
+  mode_without_certificate,       ///< the mode has no gains, certificate or bounds to design (the open loop)
 };
 
 /// A short English description of a status, for messages.
@@ -35,9 +43,13 @@ enum class Status {
     case Status::non_positive_mass: return "mass must be positive";
     case Status::inertia_not_symmetric: return "inertia matrix is not symmetric";
     case Status::inertia_not_positive_definite: return "inertia matrix is not positive definite";
+    case Status::inertia_ill_conditioned:
+      return "inertia matrix is too ill-conditioned (its inverse would be rounding noise)";
     case Status::non_positive_speed:
       return "speed must be positive (normalization reference speed; Dryden gust airspeed: "
              "Dryden is singular at hover, use the Gauss-Markov gust model there)";
+    case Status::scale_not_representable:
+      return "a scale of the normalization (Sec. VII.B) overflows or underflows the floating-point type";
     case Status::non_positive_weight: return "design weights (gamma, rho_*) must be positive";
     case Status::gamma_not_above_rho_u:
       return "gamma must exceed rho_u: with gamma <= rho_u the H-infinity problem has no solution";
@@ -52,19 +64,45 @@ enum class Status {
     case Status::negative_intensity: return "gust intensity must not be negative";
     case Status::non_positive_correlation_time: return "Gauss-Markov correlation time must be positive";
     case Status::non_positive_limit: return "saturation limits must be positive (infinity: the axis is unlimited)";
+    case Status::mode_without_certificate: return "the mode has no feedback gains, certificate or bounds to design";
   }
   return "unknown status";
 }
 
-/// A value together with the status of the computation that produced it. When `status` is not
-/// `ok`, `value` holds a default-constructed, valid-but-meaningless object: check before use.
+/// A value, or the status of the computation that could not produce it. A failed Result holds no
+/// value: reading it (value()) is a programming error that stops the program (NLHINF_ENSURE),
+/// never a silent default — check ok() first, as Eigen's decompositions ask for info().
 template <class T>
-struct Result {
-  Status status = Status::ok;
-  T value{};
+class Result {
+ public:
+  /// Success: holds `value`.
+  Result(T value) noexcept : status_(Status::ok), value_(std::move(value)) {}  // NOLINT(google-explicit-constructor)
+  /// Failure: `status` says why (not Status::ok).
+  Result(Status status) noexcept : status_(status) {  // NOLINT(google-explicit-constructor)
+    NLHINF_ASSERT(status != Status::ok);
+  }
 
-  [[nodiscard]] constexpr bool ok() const noexcept { return status == Status::ok; }
-  [[nodiscard]] constexpr explicit operator bool() const noexcept { return ok(); }
+  [[nodiscard]] Status status() const noexcept { return status_; }
+  [[nodiscard]] bool ok() const noexcept { return status_ == Status::ok; }
+  [[nodiscard]] explicit operator bool() const noexcept { return ok(); }
+
+  /// The value; only for a successful Result.
+  [[nodiscard]] const T& value() const& noexcept {
+    NLHINF_ENSURE(ok());
+    return *value_;
+  }
+  [[nodiscard]] T& value() & noexcept {
+    NLHINF_ENSURE(ok());
+    return *value_;
+  }
+  [[nodiscard]] T&& value() && noexcept {
+    NLHINF_ENSURE(ok());
+    return std::move(*value_);
+  }
+
+ private:
+  Status status_;
+  std::optional<T> value_;
 };
 
 }  // namespace nlhinf

@@ -3,6 +3,8 @@
 /// The design weights of the H∞ problem: the L2-gain bound γ and the weighting coefficients
 /// ρσ, ρω, ρη (performance output h1, Eqs. 21, 37) and ρu (control effort, Eq. 4b).
 
+#include <initializer_list>
+
 #include "nlhinf/core/status.hpp"
 #include "nlhinf/detail/finite.hpp"
 
@@ -26,16 +28,21 @@ struct DesignWeights {
   [[nodiscard]] Scalar bound_factor() const noexcept { return -Scalar(1) / hjpdi_coefficient(); }
 };
 
-/// Checks γ > ρu > 0 and ρσ, ρω, ρη > 0, all finite. γ ≤ ρu is reported separately: the paper's
-/// bounds need γ² − ρu² > 0 ("for a meaningful solution ... γ needs to be greater than ρu", Sec. V).
+/// The rule every weight obeys: finite (non_finite_input) and > 0 (non_positive_weight).
+template <class Scalar>
+[[nodiscard]] Status validate_weight(Scalar x) noexcept {
+  if (!detail::is_finite(x)) return Status::non_finite_input;
+  if (!(x > Scalar(0))) return Status::non_positive_weight;
+  return Status::ok;
+}
+
+/// Checks every weight (validate_weight, in the order γ, ρσ, ρω, ρη, ρu), then γ > ρu
+/// (gamma_not_above_rho_u): the paper's bounds need γ² − ρu² > 0 ("for a meaningful solution ...
+/// γ needs to be greater than ρu", Sec. V).
 template <class Scalar>
 [[nodiscard]] Status validate(const DesignWeights<Scalar>& w) noexcept {
-  if (!detail::is_finite(w.gamma) || !detail::is_finite(w.rho_sigma) || !detail::is_finite(w.rho_omega) ||
-      !detail::is_finite(w.rho_eta) || !detail::is_finite(w.rho_u))
-    return Status::non_finite_input;
-  if (!(w.gamma > Scalar(0)) || !(w.rho_sigma > Scalar(0)) || !(w.rho_omega > Scalar(0)) || !(w.rho_eta > Scalar(0)) ||
-      !(w.rho_u > Scalar(0)))
-    return Status::non_positive_weight;
+  for (const Scalar x : {w.gamma, w.rho_sigma, w.rho_omega, w.rho_eta, w.rho_u})
+    if (const Status s = validate_weight(x); s != Status::ok) return s;
   if (!(w.gamma > w.rho_u)) return Status::gamma_not_above_rho_u;
   return Status::ok;
 }

@@ -19,18 +19,22 @@ namespace nlhinf {
 /// (Ω + Δω) × I_M Δω is the same change of −S(Ω) I_M Ω (Eq. 12b) only when Ω = Ω0; otherwise it
 /// differs from it by Δω × I_M (Ω − Ω0). Not linear in [Δσ; Δω]: the terms −m_s Δω × Δσ and
 /// −Δω × I_M Δω are quadratic (tests pin both facts).
+/// The one home of Eq. (56): the simulator's right-hand side calls it (always inlined there).
 template <class Scalar>
-[[nodiscard]] Vector6<Scalar> gust_disturbance(const MassProperties<Scalar>& body, const Trim<Scalar>& trim,
-                                               const Vector3<Scalar>& velocity, const Vector3<Scalar>& body_rate,
-                                               const Vector6<Scalar>& gust) noexcept {
-  const Scalar m = body.mass();
+[[nodiscard]] EIGEN_ALWAYS_INLINE Vector6<Scalar> gust_disturbance(const MassProperties<Scalar>& body,
+                                                                   const Trim<Scalar>& trim,
+                                                                   const Vector3<Scalar>& velocity,
+                                                                   const Vector3<Scalar>& body_rate,
+                                                                   const Vector6<Scalar>& gust) noexcept {
   const Matrix3<Scalar>& im = body.inertia();
   const Vector3<Scalar> d_sigma = gust.template head<3>();  // Δσ
   const Vector3<Scalar> d_omega = gust.template tail<3>();  // Δω
   const Vector3<Scalar> rate = body_rate + d_omega;         // Ω + Δω
+  const Vector3<Scalar> trim_momentum = im.lazyProduct(trim.body_rate);
+  const Vector3<Scalar> gust_momentum = im.lazyProduct(d_omega);
   Vector6<Scalar> d;
-  d.template head<3>() = -m * cross(rate, d_sigma) + m * cross(velocity, d_omega);         // Eq. (56), row 1
-  d.template tail<3>() = cross(im * trim.body_rate, d_omega) - cross(rate, im * d_omega);  // Eq. (56), row 2
+  d.template head<3>() = body.mass() * (cross(velocity, d_omega) - cross(rate, d_sigma));  // Eq. (56), row 1
+  d.template tail<3>() = cross(trim_momentum, d_omega) - cross(rate, gust_momentum);      // Eq. (56), row 2
   return d;
 }
 

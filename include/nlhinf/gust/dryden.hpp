@@ -8,17 +8,19 @@
 /// derives every matrix.
 
 #include <cmath>
+#include <initializer_list>
 
+#include "nlhinf/core/constants.hpp"
+#include "nlhinf/core/matrix_exponential.hpp"
+#include "nlhinf/core/normalization.hpp"
 #include "nlhinf/core/status.hpp"
 #include "nlhinf/core/types.hpp"
+#include "nlhinf/core/units.hpp"
 #include "nlhinf/detail/finite.hpp"
-#include "nlhinf/gust/matrix_exponential.hpp"
+#include "nlhinf/gust/parameters.hpp"
 #include "nlhinf/gust/portable_math.hpp"
 
 namespace nlhinf {
-
-/// The unit system of dimensional inputs: imperial (slug, ft, s, lbf) or SI (kg, m, s, N).
-enum class UnitSystem { imperial, si };
 
 /// Eq. (55), the thunderstorm law: σ_w = σ_w1750 · sqrt(L / 1750 ft) with σ_w1750 = 21 ft/s;
 /// in SI the same law, σ_w = 6.4008 m/s · sqrt(L / 533.4 m) (21 ft/s and 1750 ft times 0.3048
@@ -86,35 +88,17 @@ class DrydenFilter {
   using InputMatrix = Matrix<Scalar, state_size, noise_size>;
   using OutputMatrix = Matrix<Scalar, output_size, state_size>;
 
-  /// Zero filter (all matrices zero, sample time 1): the placeholder of a failed Result.
-  DrydenFilter() noexcept
-      : a_(StateMatrix::Zero()), b_(InputMatrix::Zero()), c_(OutputMatrix::Zero()), phi_(StateMatrix::Zero()),
-        gamma_(InputMatrix::Zero()) {}
-
   /// Validates the parameters and the hold interval Δt = `sample_time` (> 0, in s) and builds
   /// A, B, C, Φ, Γ. Statuses: non_finite_input, non_positive_speed (hover: use Gauss–Markov),
   /// non_positive_scale_length, negative_intensity, non_positive_span, non_positive_sample_time.
   [[nodiscard]] static Result<DrydenFilter> create(const DrydenParameters<Scalar>& p, Scalar sample_time) noexcept {
     using std::sqrt;
-    Result<DrydenFilter> r;
-    if (!detail::is_finite(p.speed) || !detail::is_finite(p.scale_length) || !detail::is_finite(p.intensity) ||
-        !detail::is_finite(p.span) || !detail::is_finite(sample_time)) {
-      r.status = Status::non_finite_input;
-    } else if (!(p.speed > Scalar(0))) {
-      r.status = Status::non_positive_speed;
-    } else if (!(p.scale_length > Scalar(0))) {
-      r.status = Status::non_positive_scale_length;
-    } else if (!(p.intensity >= Scalar(0))) {
-      r.status = Status::negative_intensity;
-    } else if (!(p.span > Scalar(0))) {
-      r.status = Status::non_positive_span;
-    } else if (!(sample_time > Scalar(0))) {
-      r.status = Status::non_positive_sample_time;
-    }
-    if (!r.ok()) return r;
+    for (const Status s : {validate_speed(p.speed), validate_scale_length(p.scale_length),
+                           validate_intensity(p.intensity), validate_span(p.span), validate_sample_time(sample_time)})
+      if (s != Status::ok) return s;
 
-    const Scalar pi = Scalar(3.14159265358979323846);
-    const Scalar sqrt3 = Scalar(1.73205080756887729353);
+    const Scalar pi = Constants<Scalar>::pi();
+    const Scalar sqrt3 = Constants<Scalar>::sqrt3();
     const Scalar v = p.speed, l = p.scale_length, sigma = p.intensity, b = p.span;
     const Scalar a = v / l;                               // u, v, w pole V/L_w (Eq. 54)
     const Scalar c_p = pi * v / (Scalar(4) * b);          // p pole: 1 + 4bs/(πV)
@@ -125,7 +109,7 @@ class DrydenFilter {
     const Scalar k_p =                                    // σ_w sqrt(0.8/V)(π/(4b))^{1/6}/L_w^{1/3}
         sigma * sqrt(Scalar(0.8) / v * detail::portable_cbrt(pi / (Scalar(4) * b * l * l)));
 
-    DrydenFilter& f = r.value;
+    DrydenFilter f;
     f.parameters_ = p;
     f.sample_time_ = sample_time;
     f.noise_variance_ = pi / sample_time;
@@ -174,7 +158,7 @@ class DrydenFilter {
     const HeldInputDiscretization<Scalar, state_size, noise_size> d = discretize_held_input(am, bm, sample_time);
     f.phi_ = d.phi;
     f.gamma_ = d.gamma;
-    return r;
+    return f;
   }
 
   /// ẋ = A x + B n: the continuous filters for a noise value n (e.g. held over the current sample).
@@ -200,9 +184,14 @@ class DrydenFilter {
   [[nodiscard]] const InputMatrix& gamma() const noexcept { return gamma_; }  ///< Γ = ∫₀^Δt e^{Aτ}dτ B
 
  private:
+  /// Zero matrices, filled by create() (a filter exists only as create() made it).
+  DrydenFilter() noexcept
+      : a_(StateMatrix::Zero()), b_(InputMatrix::Zero()), c_(OutputMatrix::Zero()), phi_(StateMatrix::Zero()),
+        gamma_(InputMatrix::Zero()) {}
+
   DrydenParameters<Scalar> parameters_{};
   Scalar sample_time_ = Scalar(1);
-  Scalar noise_variance_ = Scalar(3.14159265358979323846);
+  Scalar noise_variance_ = Constants<Scalar>::pi();
   StateMatrix a_;
   InputMatrix b_;
   OutputMatrix c_;

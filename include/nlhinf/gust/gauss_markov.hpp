@@ -7,10 +7,12 @@
 
 #include <cmath>
 
+#include "nlhinf/core/constants.hpp"
+#include "nlhinf/core/matrix_exponential.hpp"
 #include "nlhinf/core/status.hpp"
 #include "nlhinf/core/types.hpp"
 #include "nlhinf/detail/finite.hpp"
-#include "nlhinf/gust/matrix_exponential.hpp"
+#include "nlhinf/gust/parameters.hpp"
 
 namespace nlhinf {
 
@@ -40,31 +42,19 @@ class GaussMarkovFilter {
   using InputMatrix = Matrix6<Scalar>;
   using OutputMatrix = Matrix6<Scalar>;
 
-  /// Zero filter (all matrices zero, sample time 1): the placeholder of a failed Result.
-  GaussMarkovFilter() noexcept
-      : a_(Matrix6<Scalar>::Zero()), b_(Matrix6<Scalar>::Zero()), phi_(Matrix6<Scalar>::Zero()),
-        gamma_(Matrix6<Scalar>::Zero()) {}
-
   /// Validates σ_i ≥ 0, τ_i > 0 and Δt = `sample_time` > 0 (s). Statuses: non_finite_input,
   /// negative_intensity, non_positive_correlation_time, non_positive_sample_time.
   [[nodiscard]] static Result<GaussMarkovFilter> create(const GaussMarkovParameters<Scalar>& p,
                                                         Scalar sample_time) noexcept {
     using std::sqrt;
-    Result<GaussMarkovFilter> r;
-    if (!detail::all_finite(p.intensity) || !detail::all_finite(p.correlation_time) ||
-        !detail::is_finite(sample_time)) {
-      r.status = Status::non_finite_input;
-    } else if (!(p.intensity.array() >= Scalar(0)).all()) {
-      r.status = Status::negative_intensity;
-    } else if (!(p.correlation_time.array() > Scalar(0)).all()) {
-      r.status = Status::non_positive_correlation_time;
-    } else if (!(sample_time > Scalar(0))) {
-      r.status = Status::non_positive_sample_time;
+    for (int i = 0; i < 6; ++i) {
+      if (const Status s = validate_intensity(p.intensity(i)); s != Status::ok) return s;
+      if (const Status s = validate_correlation_time(p.correlation_time(i)); s != Status::ok) return s;
     }
-    if (!r.ok()) return r;
+    if (const Status s = validate_sample_time(sample_time); s != Status::ok) return s;
 
-    const Scalar pi = Scalar(3.14159265358979323846);
-    GaussMarkovFilter& f = r.value;
+    const Scalar pi = Constants<Scalar>::pi();
+    GaussMarkovFilter f;
     f.parameters_ = p;
     f.sample_time_ = sample_time;
     f.noise_variance_ = pi / sample_time;
@@ -79,7 +69,7 @@ class GaussMarkovFilter {
       f.phi_(i, i) = d.phi(0, 0);
       f.gamma_(i, i) = d.gamma(0, 0);
     }
-    return r;
+    return f;
   }
 
   /// ẋ = A x + B n.
@@ -106,9 +96,14 @@ class GaussMarkovFilter {
   [[nodiscard]] const InputMatrix& gamma() const noexcept { return gamma_; }          ///< Γ = ∫₀^Δt e^{Aτ}dτ B
 
  private:
+  /// Zero matrices, filled by create() (a filter exists only as create() made it).
+  GaussMarkovFilter() noexcept
+      : a_(Matrix6<Scalar>::Zero()), b_(Matrix6<Scalar>::Zero()), phi_(Matrix6<Scalar>::Zero()),
+        gamma_(Matrix6<Scalar>::Zero()) {}
+
   GaussMarkovParameters<Scalar> parameters_{};
   Scalar sample_time_ = Scalar(1);
-  Scalar noise_variance_ = Scalar(3.14159265358979323846);
+  Scalar noise_variance_ = Constants<Scalar>::pi();
   StateMatrix a_;
   InputMatrix b_;
   StateMatrix phi_;
