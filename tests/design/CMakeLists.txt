@@ -3,7 +3,7 @@
 # references they compare with share no code with nlhinf::design (design_fixtures.hpp).
 
 nlhinf_add_catch_test(design_unit
-  SOURCES symmetric_eigenvectors.test.cpp certificate_structure.test.cpp certify.test.cpp
+  SOURCES symmetric.test.cpp certificate_structure.test.cpp certify.test.cpp problem.test.cpp
           min_energy.test.cpp max_convergence.test.cpp
   LIBRARIES nlhinf::design)
 

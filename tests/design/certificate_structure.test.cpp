@@ -1,7 +1,10 @@
-// design/certificate_structure.hpp: λmax of each certificate as the largest of smooth groups, with
-// analytic gradients — checked against the mode classes' own certificate() and finite differences.
+// The certificate groups of every mode with a certificate (its certificate_groups(), read by the
+// designs through certificate_groups(problem, p) in decision coordinates): λmax of each certificate
+// as the largest of smooth groups, with analytic gradients — checked against the mode classes' own
+// certificate() and central differences.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -15,13 +18,12 @@ using namespace design_test;
 namespace {
 
 std::vector<DesignProblem> all_problems() {
-  return {f16_mode1(), f16_mode2(), lynx_mode1(), lynx_mode2(), lynx_hover(),
-          lynx_hover(DesignMode::hover_velocity_only),
+  return {f16_mode1(), f16_mode2(), lynx_mode1(), lynx_mode2(), lynx_hover(), lynx_hover(hover_velocity_only()),
           // Σ0 = 0: the groups change shape (M = diag(a I3, M22); A's σ block decouples).
-          problem(DesignMode::velocity_body_rate, f16_body(), trim_of(0, 0, 0, 0.1, -0.2, 0.05), 500),
-          problem(DesignMode::velocity_attitude, f16_body(), trim_of(0, 0, 0, 0, 0, 0), 500),
+          problem(velocity_body_rate(), f16_body(), trim_of(0, 0, 0, 0.1, -0.2, 0.05), 500),
+          problem(velocity_attitude(), f16_body(), trim_of(0, 0, 0, 0, 0, 0), 500),
           // other weights
-          problem(DesignMode::velocity_body_rate, f16_body(), trim_of(500, 20, 2, 0.1, 0.1, 0.1), 500,
+          problem(velocity_body_rate(), f16_body(), trim_of(500, 20, 2, 0.1, 0.1, 0.1), 500,
                   DesignWeightsd{3.0, 0.5, 2.0, 1.5, 0.7})};
 }
 
@@ -37,22 +39,18 @@ std::vector<nlhinf::DecisionVector> gain_samples() {
   return out;
 }
 
-template <class Mode>
-Eigen::VectorXd spectrum(const Mode& m) {
-  return nlhinf::detail::symmetric_eigenvalues(m.certificate_matrix());
-}
-
+/// The eigenvalues of the mode class's own certificate matrix (Eq. 28, Eq. 42, A11 of Eq. 42), for
+/// whichever registered mode the problem names.
 Eigen::VectorXd certificate_spectrum(const DesignProblem& p, const ControlGains<double>& g) {
-  switch (p.mode) {
-    case DesignMode::velocity_body_rate:
-      return spectrum(nlhinf::VelocityBodyRateModed::create(p.body, p.trim, p.weights, g).value);
-    case DesignMode::velocity_attitude:
-      return spectrum(nlhinf::VelocityAttitudeModed::create(p.body, p.trim, p.weights, g).value);
-    case DesignMode::hover: return spectrum(nlhinf::HoverModed::create(p.body, p.weights, g).value);
-    case DesignMode::hover_velocity_only:
-      return spectrum(nlhinf::HoverVelocityLoopd::create(p.body, p.weights, g).value);
-  }
-  return {};
+  return nlhinf::visit_mode(p.mode, [&](auto tag) -> Eigen::VectorXd {
+    using M = typename decltype(tag)::template type<double>;
+    if constexpr (nlhinf::ModeProperties<M>::has_certificate) {
+      const M m = M::create(p.body, p.trim, p.weights, g).value();
+      return nlhinf::detail::symmetric_eigenvalues(m.certificate_matrix());
+    } else {
+      return {};
+    }
+  });
 }
 
 }  // namespace
@@ -62,11 +60,11 @@ TEST_CASE(
   for (const DesignProblem& p : all_problems()) {
     for (const auto& d : gain_samples()) {
       const ControlGains<double> g = nlhinf::gains_of(p.mode, d.p);
-      const nlhinf::CertificateGroups groups = nlhinf::certificate_groups(p, d.p);
+      const nlhinf::DecisionGroups groups = nlhinf::certificate_groups(p, d.p);
       const double reference = nlhinf::certificate_lambda_max(p, g);
       const Eigen::VectorXd eig = certificate_spectrum(p, g);
       const double scale = std::max(1.0, eig.cwiseAbs().maxCoeff());
-      INFO("mode " << nlhinf::name_of(p.mode) << ", gains " << d.p[0] << ", " << d.p[1] << ", " << d.p[2]);
+      INFO("mode " << p.mode.name() << ", gains " << d.p[0] << ", " << d.p[1] << ", " << d.p[2]);
       // Tolerance: both are Jacobi results (or closed forms) accurate to a few ε‖M‖.
       CHECK(std::abs(groups.lambda_max() - reference) <= 1e-13 * scale);
       for (int i = 0; i < groups.count; ++i) {
@@ -83,7 +81,7 @@ TEST_CASE(
   for (const DesignProblem& p : all_problems()) {
     const int n = nlhinf::decision_size(p.mode);
     for (const auto& d : gain_samples()) {
-      const nlhinf::CertificateGroups g = nlhinf::certificate_groups(p, d.p);
+      const nlhinf::DecisionGroups g = nlhinf::certificate_groups(p, d.p);
       for (int j = 0; j < n; ++j) {
         // Step h = 1e-6 × the gain: the central difference's error O(h²·λ''') ≈ 1e-12 relative,
         // rounding ε|λ|/h ≈ 1e-10 relative; 1e-6 relative to the gradient's scale covers both.
@@ -91,14 +89,14 @@ TEST_CASE(
         nlhinf::DecisionVector plus = d, minus = d;
         plus.p[j] += h;
         minus.p[j] -= h;
-        const nlhinf::CertificateGroups gp = nlhinf::certificate_groups(p, plus.p);
-        const nlhinf::CertificateGroups gm = nlhinf::certificate_groups(p, minus.p);
+        const nlhinf::DecisionGroups gp = nlhinf::certificate_groups(p, plus.p);
+        const nlhinf::DecisionGroups gm = nlhinf::certificate_groups(p, minus.p);
         for (int i = 0; i < g.count; ++i) {
           if (!g.simple[i]) continue;  // a multiple eigenvalue has no derivative
           const double fd = (gp.value[i] - gm.value[i]) / (2 * h);
           const double scale = std::max({1.0, std::abs(g.gradient[i][j]), std::abs(g.value[i]) / d.p[j]});
-          INFO("mode " << nlhinf::name_of(p.mode) << " group " << i << " d/dp" << j << " at " << d.p[0] << ", "
-                       << d.p[1] << ", " << d.p[2]);
+          INFO("mode " << p.mode.name() << " group " << i << " d/dp" << j << " at " << d.p[0] << ", " << d.p[1] << ", "
+                       << d.p[2]);
           CHECK(std::abs(fd - g.gradient[i][j]) <= 1e-6 * scale);
         }
       }
@@ -112,10 +110,51 @@ TEST_CASE(
   const DesignProblem p = f16_mode1();
   const double gains[2] = {1.3, 2.7};
   const auto m =
-      nlhinf::VelocityBodyRateModed::create(p.body, p.trim, p.weights, ControlGains<double>{1.3, 2.7, 0}).value;
+      nlhinf::VelocityBodyRateModed::create(p.body, p.trim, p.weights, ControlGains<double>{1.3, 2.7, 0}).value();
   nlhinf::Vector6<double> v = nlhinf::Vector6<double>::Zero();
   v.head<3>() = p.trim.velocity.normalized();
   const double a = nlhinf::certificate_groups(p, gains).value[0];
   CHECK((m.certificate_matrix() * v - a * v).norm() <= 1e-15 * m.certificate_matrix().norm());
   CHECK(a == Approx(0.25 - 0.375 * 1.3 * 1.3).epsilon(1e-15));
+}
+
+TEST_CASE(
+    "certificate_groups(problem, p) is each registered mode's own certificate_groups() in decision coordinates, for "
+    "every mode with a certificate") {
+  const std::vector<DesignProblem> problems = all_problems();
+  for (std::size_t id = 0; id < ModeId::count(); ++id) {
+    const ModeId mode = ModeId::at(id);
+    INFO("mode " << mode.name());
+    if (!nlhinf::has_certificate(mode)) continue;
+    const auto covered =
+        std::count_if(problems.begin(), problems.end(), [&](const DesignProblem& p) { return p.mode == mode; });
+    CHECK(covered > 0);  // the tests above see every mode the designs apply to
+  }
+  for (const DesignProblem& p : problems) {
+    const nlhinf::GainSet used = nlhinf::gains_used_by(p.mode);
+    for (const auto& d : gain_samples()) {
+      const nlhinf::DecisionGroups groups = nlhinf::certificate_groups(p, d.p);
+      const nlhinf::CertificateGroups<double> own = nlhinf::visit_mode(p.mode, [&](auto tag) {
+        using M = typename decltype(tag)::template type<double>;
+        if constexpr (nlhinf::ModeProperties<M>::has_certificate) {
+          return M::create(p.body, p.trim, p.weights, nlhinf::gains_of(p.mode, d.p)).value().certificate_groups();
+        } else {
+          return nlhinf::CertificateGroups<double>{};
+        }
+      });
+      INFO("mode " << p.mode.name() << ", gains " << d.p[0] << ", " << d.p[1] << ", " << d.p[2]);
+      REQUIRE(groups.count == own.count);
+      for (int i = 0; i < own.count; ++i) {
+        CHECK(groups.value[i] == own.value[i]);
+        CHECK(groups.simple[i] == own.simple[i]);
+        for (int j = 0, k = 0; j < 3; ++j) {
+          if (used.uses(j)) {
+            CHECK(groups.gradient[i][k++] == own.gradient[i][j]);
+          } else {
+            CHECK(own.gradient[i][j] == 0);  // a gain the law does not read moves no eigenvalue
+          }
+        }
+      }
+    }
+  }
 }

@@ -18,10 +18,10 @@ TEST_CASE(
     "Certified designs: the HJPDI (Eq. 5 via mode.hjpdi) is negative at 1000 sampled states, and never above "
     "lambda_max |x|^2") {
   for (const DesignProblem& p :
-       {f16_mode1(), f16_mode2(), lynx_mode1(), lynx_hover(), lynx_hover(DesignMode::hover_velocity_only)}) {
+       {f16_mode1(), f16_mode2(), lynx_mode1(), lynx_hover(), lynx_hover(hover_velocity_only())}) {
     for (const DesignResult& r :
          {nlhinf::design_bounds(p, 1.1), nlhinf::design_min_energy(p, -1.0), nlhinf::design_max_convergence(p, 12.0)}) {
-      INFO(nlhinf::name_of(p.mode) << ", solver " << nlhinf::name_of(r.solver));
+      INFO(p.mode.name() << ", solver " << nlhinf::name_of(r.solver));
       REQUIRE(r.feasible);
       CHECK(r.certification.negative_definite);
       CHECK(r.certification.hjpdi_negative);

@@ -3,28 +3,37 @@
 // reference solutions ("oracles") of the two optimizing designs that share no code with
 // nlhinf::design — they use only the mode classes' own certificate() or formulas derived
 // separately from Eq. (42).
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <stdexcept>
 
 #include <nlhinf/design.hpp>
 
 namespace design_test {
 
 using nlhinf::ControlGains;
-using nlhinf::DesignMode;
 using nlhinf::DesignProblem;
 using nlhinf::DesignWeightsd;
 using nlhinf::InertiaComponents;
 using nlhinf::MassPropertiesd;
+using nlhinf::ModeId;
 using nlhinf::Trim;
 
 inline MassPropertiesd f16_body() {  // paper Sec. VII.C
-  return MassPropertiesd::create(636.6, InertiaComponents<double>{9496.0, 55814.0, 63100.0, 0.0, -982.0, 0.0}).value;
+  return MassPropertiesd::create(636.6, InertiaComponents<double>{9496.0, 55814.0, 63100.0, 0.0, -982.0, 0.0}).value();
 }
 inline MassPropertiesd lynx_body() {  // paper Sec. VII, Fig. 7 text
-  return MassPropertiesd::create(295.6, InertiaComponents<double>{2041.1, 10256.42, 9005.61, 0.0, -1500.9, 0.0}).value;
+  return MassPropertiesd::create(295.6, InertiaComponents<double>{2041.1, 10256.42, 9005.61, 0.0, -1500.9, 0.0})
+      .value();
 }
+/// The registered modes the designs apply to, by name (ModeId::of<...>()).
+inline ModeId velocity_body_rate() { return ModeId::of<nlhinf::VelocityBodyRateMode>(); }
+inline ModeId velocity_attitude() { return ModeId::of<nlhinf::VelocityAttitudeMode>(); }
+inline ModeId hover() { return ModeId::of<nlhinf::HoverMode>(); }
+inline ModeId hover_velocity_only() { return ModeId::of<nlhinf::HoverVelocityOnlyMode>(); }
+
 inline Trim<double> trim_of(double u, double v, double w, double p, double q, double r) {
   Trim<double> t;
   t.velocity << u, v, w;
@@ -33,31 +42,29 @@ inline Trim<double> trim_of(double u, double v, double w, double p, double q, do
 }
 
 /// Normalized problem of Sec. VII.B (γ = 2, every ρ = 1 unless given).
-inline DesignProblem problem(DesignMode mode, const MassPropertiesd& body, const Trim<double>& trim, double speed,
+inline DesignProblem problem(ModeId mode, const MassPropertiesd& body, const Trim<double>& trim, double speed,
                              const DesignWeightsd& w = DesignWeightsd{}) {
   const auto r = nlhinf::normalized_design_problem(mode, body, trim, w, speed);
   if (!r.ok()) throw std::logic_error("bad test problem");
-  return r.value;
+  return r.value();
 }
 /// F-16, Sec. VII.C: Σ0 = [500, 20, 2] ft/s, Ω0 = [0.1, 0.1, 0.1] rad/s, U0 = 500 ft/s.
 inline DesignProblem f16_mode1() {
-  return problem(DesignMode::velocity_body_rate, f16_body(), trim_of(500, 20, 2, 0.1, 0.1, 0.1), 500);
+  return problem(velocity_body_rate(), f16_body(), trim_of(500, 20, 2, 0.1, 0.1, 0.1), 500);
 }
 /// F-16 velocity + attitude: the same Σ0 with Ω0 = 0 (the mode's premise).
-inline DesignProblem f16_mode2() {
-  return problem(DesignMode::velocity_attitude, f16_body(), trim_of(500, 20, 2, 0, 0, 0), 500);
-}
+inline DesignProblem f16_mode2() { return problem(velocity_attitude(), f16_body(), trim_of(500, 20, 2, 0, 0, 0), 500); }
 /// Lynx in an ASSUMED forward flight (not from the paper), to run mode 1 on a second vehicle:
 /// Σ0 = [150, 5, 10] ft/s, Ω0 = [0.05, 0.1, −0.05] rad/s, U0 = 150 ft/s.
 inline DesignProblem lynx_mode1() {
-  return problem(DesignMode::velocity_body_rate, lynx_body(), trim_of(150, 5, 10, 0.05, 0.1, -0.05), 150);
+  return problem(velocity_body_rate(), lynx_body(), trim_of(150, 5, 10, 0.05, 0.1, -0.05), 150);
 }
 /// Lynx velocity + attitude in the same assumed forward flight with Ω0 = 0.
 inline DesignProblem lynx_mode2() {
-  return problem(DesignMode::velocity_attitude, lynx_body(), trim_of(150, 5, 10, 0, 0, 0), 150);
+  return problem(velocity_attitude(), lynx_body(), trim_of(150, 5, 10, 0, 0, 0), 150);
 }
 /// Lynx hover (Σ0 = Ω0 = 0) with the scenarios' assumed 715 ft/s rotor tip speed.
-inline DesignProblem lynx_hover(DesignMode mode = DesignMode::hover) {
+inline DesignProblem lynx_hover(ModeId mode = hover()) {
   return problem(mode, lynx_body(), trim_of(0, 0, 0, 0, 0, 0), 715);
 }
 
@@ -186,7 +193,7 @@ inline double energy2_for(const DesignProblem& p, double t) {
   const double z = std::max(0.0, (c.e0 - t) / c.k);                      // e ≤ t
   const double C = (1.5 * std::sqrt(z) + 0.25 * c.rho_omega) * c.n - t;  // c ≤ t with that Cωε
   const double A = c.a0 - t;
-  if (p.mode == DesignMode::hover) return std::max(0.0, A / c.k) + std::max(0.0, C / c.k) + z;
+  if (p.mode == hover()) return std::max(0.0, A / c.k) + std::max(0.0, C / c.k) + z;
   return velocity_rate_energy2(c, A, C) + z;
 }
 

@@ -47,7 +47,7 @@ TEST_CASE(
     "E^2") {
   for (const DesignProblem& p : {f16_mode2(), lynx_mode2(), lynx_hover()}) {
     for (double energy : {0.0454, 1.0, 4.0, 6.0, 9.0, 20.0}) {
-      INFO(nlhinf::name_of(p.mode) << ", E = " << energy);
+      INFO(p.mode.name() << ", E = " << energy);
       const DesignResult r = nlhinf::design_max_convergence(p, energy);
       CHECK(agrees(r.lambda_max_bar, attitude_max_convergence_oracle(p, energy)));
       CHECK(r.J == Approx(energy).epsilon(1e-12));
@@ -57,7 +57,7 @@ TEST_CASE(
 }
 
 TEST_CASE("max_convergence, hover velocity loop only: C_sigma = E and lambda_max = 1/4 - k E^2 (A11)") {
-  const DesignResult r = nlhinf::design_max_convergence(lynx_hover(DesignMode::hover_velocity_only), 2.0);
+  const DesignResult r = nlhinf::design_max_convergence(lynx_hover(hover_velocity_only()), 2.0);
   CHECK(r.solver == nlhinf::DesignSolver::closed_form);
   CHECK(r.gains_bar.c_sigma == 2.0);
   CHECK(r.lambda_max_bar == Approx(0.25 - 0.375 * 4.0).epsilon(1e-15));

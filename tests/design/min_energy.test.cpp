@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Cholesky>
@@ -81,7 +82,7 @@ TEST_CASE(
     "min_energy, hover: the two loops are designed separately (Sec. VI) — C_sigma from Eq. (53)'s loop alone, "
     "(C_omega, C_omega_eps) from the attitude loop alone") {
   const DesignProblem both = lynx_hover();
-  const DesignProblem velocity_only = lynx_hover(DesignMode::hover_velocity_only);
+  const DesignProblem velocity_only = lynx_hover(hover_velocity_only());
   for (double beta : {-0.5, -11.78}) {
     const DesignResult r = nlhinf::design_min_energy(both, beta);
     const DesignResult v = nlhinf::design_min_energy(velocity_only, beta);
@@ -100,12 +101,21 @@ TEST_CASE(
 TEST_CASE(
     "min_energy, hover velocity loop only: the closed form C_sigma = sqrt((1/4 - beta)/k) agrees with a bisection on "
     "the loop's certificate") {
-  const DesignProblem p = lynx_hover(DesignMode::hover_velocity_only);
+  const DesignProblem p = lynx_hover(hover_velocity_only());
+  const Constants k = constants(p);  // a0 = ¼ m̄ ρσ (m̄ = 1), k = ½(ρu⁻² − γ⁻²) = 3/8, both exact
   for (double beta : {-0.01, -1.0, -11.78}) {
+    INFO("beta = " << beta);
     const DesignResult r = nlhinf::design_min_energy(p, beta);
-    CHECK(r.solver == nlhinf::DesignSolver::closed_form);
+    CHECK(r.solver == nlhinf::DesignSolver::bisection);
     check_certified(r, beta);
-    double lo = 1e-6, hi = 1e3;  // λ(Cσ) = A11 decreases in Cσ
+    // The closed form of the least C̄σ with A11 = ¼ m̄ρσ − kC̄σ² ≤ β. The design bisects the gain axis
+    // until its bracket is ≤ 4ε wide and returns the feasible end, so it lies within 4 ulps above the
+    // threshold of the rounded λ(C̄σ); that threshold differs from the exact one by the rounding of
+    // λ (≤ ε(a0 + kC̄σ²) absolute, i.e. ≤ 1 ulp of C̄σ for these β), and the closed form has its own
+    // ≤ 2 ulps (division and sqrt): 8 ulps cover the sum.
+    const double closed_form = std::sqrt((k.a0 - beta) / k.k);
+    CHECK(std::abs(r.gains_bar.c_sigma - closed_form) <= 8 * std::numeric_limits<double>::epsilon() * closed_form);
+    double lo = 1e-6, hi = 1e3;  // λ(Cσ) = A11 decreases in Cσ: an independent bisection
     for (int i = 0; i < 200; ++i) {
       const double mid = 0.5 * (lo + hi);
       (lambda(p, mid, 0) <= beta ? hi : lo) = mid;
@@ -121,23 +131,19 @@ namespace {
 /// λmax of the [σ; ω] block; hover A11, A22, A33.
 std::vector<double> pieces(const DesignProblem& p, const nlhinf::DecisionVector& x) {
   const ControlGains<double> g = nlhinf::gains_of(p.mode, x.p);
-  switch (p.mode) {
-    case DesignMode::velocity_body_rate: return {nlhinf::certificate_lambda_max(p, g)};
-    case DesignMode::velocity_attitude: {
-      const auto a = nlhinf::VelocityAttitudeModed::create(p.body, p.trim, p.weights, g).value.certificate_matrix();
-      Eigen::Matrix<double, 6, 6> sw;
-      const int idx[6] = {0, 1, 2, 6, 7, 8};
-      for (int i = 0; i < 6; ++i)
-        for (int j = 0; j < 6; ++j) sw(i, j) = a(idx[i], idx[j]);
-      return {a(3, 3), nlhinf::detail::largest_eigenvalue(sw)};
-    }
-    case DesignMode::hover: {
-      const auto a = nlhinf::HoverModed::create(p.body, p.weights, g).value.certificate_matrix();
-      return {a(0, 0), a(3, 3), a(6, 6)};
-    }
-    case DesignMode::hover_velocity_only: return {nlhinf::certificate_lambda_max(p, g)};
+  if (p.mode == velocity_attitude()) {
+    const auto a = nlhinf::VelocityAttitudeModed::create(p.body, p.trim, p.weights, g).value().certificate_matrix();
+    Eigen::Matrix<double, 6, 6> sw;
+    const int idx[6] = {0, 1, 2, 6, 7, 8};
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) sw(i, j) = a(idx[i], idx[j]);
+    return {a(3, 3), nlhinf::detail::largest_eigenvalue(sw)};
   }
-  return {};
+  if (p.mode == hover()) {
+    const auto a = nlhinf::HoverModed::create(p.body, p.trim, p.weights, g).value().certificate_matrix();
+    return {a(0, 0), a(3, 3), a(6, 6)};
+  }
+  return {nlhinf::certificate_lambda_max(p, g)};  // velocity_body_rate, hover_velocity_only
 }
 
 }  // namespace
@@ -151,7 +157,7 @@ TEST_CASE(
     REQUIRE(r.feasible);
     const nlhinf::DecisionVector x = nlhinf::decision_of(p.mode, r.gains_bar);
     const int n = nlhinf::decision_size(p.mode);
-    INFO(nlhinf::name_of(p.mode));
+    INFO(p.mode.name());
     // Neighbours at distance 1e-3 J in 500 deterministic directions: every feasible one (mode
     // class λmax ≤ β) is at least as far from 0 (rounding: 1e-12 relative).
     nlhinf::detail::SplitMix64 rng(3);
@@ -202,7 +208,7 @@ TEST_CASE(
     for (double beta : {-0.001, -0.01, -0.1, -1.0, -5.0, -11.78, -20.0, -50.0, -200.0}) {
       const DesignResult r = nlhinf::design_min_energy(p, beta);
       REQUIRE(r.feasible);
-      INFO(nlhinf::name_of(p.mode) << ": beta = " << beta << ", J_min = " << r.J);
+      INFO(p.mode.name() << ": beta = " << beta << ", J_min = " << r.J);
       CHECK(r.J > previous);
       previous = r.J;
     }
@@ -274,23 +280,23 @@ TEST_CASE(
     DesignProblem p;
     switch (i % 3) {
       case 0:
-        p = problem(DesignMode::velocity_body_rate, body,
+        p = problem(velocity_body_rate(), body,
                     trim_of(uniform(50, 600), uniform(-50, 50), uniform(-30, 30), uniform(-0.5, 0.5),
                             uniform(-0.5, 0.5), uniform(-0.5, 0.5)),
                     uniform(50, 600), w);
         break;
       case 1:
-        p = problem(DesignMode::velocity_attitude, body,
-                    trim_of(uniform(50, 600), uniform(-50, 50), uniform(-30, 30), 0, 0, 0), uniform(50, 600), w);
+        p = problem(velocity_attitude(), body, trim_of(uniform(50, 600), uniform(-50, 50), uniform(-30, 30), 0, 0, 0),
+                    uniform(50, 600), w);
         break;
-      default: p = problem(DesignMode::hover, body, trim_of(0, 0, 0, 0, 0, 0), uniform(300, 800), w); break;
+      default: p = problem(hover(), body, trim_of(0, 0, 0, 0, 0, 0), uniform(300, 800), w); break;
     }
     const double beta = -std::pow(10.0, uniform(-3, 2));
     const double energy = std::pow(10.0, uniform(-1.5, 1.5));
-    INFO("problem " << i << " (" << nlhinf::name_of(p.mode) << "), beta = " << beta << ", E = " << energy);
+    INFO("problem " << i << " (" << p.mode.name() << "), beta = " << beta << ", E = " << energy);
     const DesignResult e = nlhinf::design_min_energy(p, beta);
     const DesignResult c = nlhinf::design_max_convergence(p, energy);
-    const bool mode1 = p.mode == DesignMode::velocity_body_rate;
+    const bool mode1 = p.mode == velocity_body_rate();
     const double j_ref = mode1 ? mode1_min_energy_oracle(p, beta) : attitude_min_energy_oracle(p, beta);
     const double i_ref = mode1 ? mode1_max_convergence_oracle(p, energy) : attitude_max_convergence_oracle(p, energy);
     CHECK(e.feasible);

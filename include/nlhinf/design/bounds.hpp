@@ -1,51 +1,50 @@
 #pragma once
 /// @file
 /// The "matrix-inequality solution" of Sec. VII.D.1: each gain = margin × its analytic bound,
-/// evaluated in order (Cσ first, then Cωε, then Cω at those values): Eq. (30) for
-/// velocity_body_rate, Eq. (43) (ERRATA 2, 3) for velocity_attitude, Eqs. (53), (49) (ERRATA 4)
-/// for hover, Eq. (53) for hover_velocity_only. Also the start of the optimizing designs.
+/// evaluated in order (Cσ first, then Cωε, then Cω at those values): the mode's gain_bounds()
+/// (Eq. 30 for velocity_body_rate, Eq. 43 for velocity_attitude, Eqs. 53, 49 for hover, Eq. 53
+/// for hover_velocity_only). Also the start of the optimizing designs.
 
 #include <cmath>
 #include <limits>
 
-#include "nlhinf/control/hover.hpp"
-#include "nlhinf/control/velocity_attitude.hpp"
-#include "nlhinf/control/velocity_body_rate.hpp"
+#include "nlhinf/control/modes.hpp"
 #include "nlhinf/design/certify.hpp"
 #include "nlhinf/design/problem.hpp"
 #include "nlhinf/design/result.hpp"
 
 namespace nlhinf {
 
-namespace detail {
-/// margin × the analytic bounds, in order; a gain is +∞ or NaN when its bound leaves none.
-inline ControlGains<double> scaled_bounds(const DesignProblem& pr, double margin) noexcept {
-  ControlGains<double> g;
-  const DesignWeightsd& w = pr.weights;
-  switch (pr.mode) {
-    case DesignMode::velocity_body_rate:  // Eq. (30a), then (30b) at that Cσ
-      g.c_sigma = margin * VelocityBodyRateModed::c_sigma_bound(pr.body, w);
-      g.c_omega = margin * VelocityBodyRateModed::c_omega_bound(pr.body, pr.trim, w, g.c_sigma);
-      break;
-    case DesignMode::velocity_attitude:  // Eqs. (43b), (43a), then (43c) at those
-      g.c_sigma = margin * VelocityAttitudeModed::c_sigma_bound(pr.body, w);
-      g.c_omega_eps = margin * VelocityAttitudeModed::c_omega_eps_bound(w);
-      g.c_omega = margin * VelocityAttitudeModed::c_omega_bound(pr.body, pr.trim, w, g.c_sigma, g.c_omega_eps);
-      break;
-    case DesignMode::hover:  // Eq. (53); Eq. (49), Cωε first
-      g.c_sigma = margin * HoverVelocityLoopd::c_sigma_bound(pr.body, w);
-      g.c_omega_eps = margin * HoverAttitudeLoopd::c_omega_eps_bound(w);
-      g.c_omega = margin * HoverAttitudeLoopd::c_omega_bound(pr.body, w, g.c_omega_eps);
-      break;
-    case DesignMode::hover_velocity_only:  // Eq. (53)
-      g.c_sigma = margin * HoverVelocityLoopd::c_sigma_bound(pr.body, w);
-      break;
-  }
-  return g;
+/// margin × the analytic bounds of the problem's mode, in order (scaled_gain_bounds: Cσ and Cωε,
+/// then Cω at those); a gain is +∞ or NaN when its bound leaves none, 0 when the mode does not
+/// use it (or has no certificate).
+[[nodiscard]] inline ControlGains<double> scaled_bounds(const DesignProblem& pr, double margin) noexcept {
+  return visit_mode(pr.mode, [&](auto tag) {
+    using M = typename decltype(tag)::template type<double>;
+    if constexpr (ModeProperties<M>::has_certificate) {
+      return scaled_gain_bounds<M>(pr.body, pr.trim, pr.weights, margin);
+    } else {
+      return ControlGains<double>{};
+    }
+  });
 }
 
+/// The analytic bounds of the problem's mode (its gain_bounds()), Cω's at `at` (its Cσ, Cωε); 0
+/// for the gains the mode does not use.
+[[nodiscard]] inline ControlGains<double> analytic_bounds(const DesignProblem& pr, const ControlGains<double>& at) noexcept {
+  return visit_mode(pr.mode, [&](auto tag) {
+    using M = typename decltype(tag)::template type<double>;
+    if constexpr (ModeProperties<M>::has_certificate) {
+      return M::gain_bounds(pr.body, pr.trim, pr.weights, at);
+    } else {
+      return ControlGains<double>{};
+    }
+  });
+}
+
+namespace detail {
 /// True when every gain the mode uses is finite and > 0.
-inline bool usable_gains(DesignMode mode, const ControlGains<double>& g) noexcept {
+inline bool usable_gains(ModeId mode, const ControlGains<double>& g) noexcept {
   const DecisionVector d = decision_of(mode, g);
   for (int i = 0; i < decision_size(mode); ++i)
     if (!(d.p[i] > 0) || !std::isfinite(d.p[i])) return false;
@@ -89,11 +88,11 @@ inline void finish_result(DesignResult& r, const DesignProblem& pr, const Contro
   DesignResult r;
   r.target = margin;
   r.problem_status = validate(problem);
-  if (r.problem_status != Status::ok || !(margin > 1) || !std::isfinite(margin)) {
+  if (r.problem_status != Status::ok || !is_valid_margin(margin)) {
     r.status = DesignStatus::invalid_problem;
     return r;
   }
-  const ControlGains<double> g = detail::scaled_bounds(problem, margin);
+  const ControlGains<double> g = scaled_bounds(problem, margin);
   if (!detail::usable_gains(problem.mode, g)) {  // cannot happen for a valid problem; kept as a guard
     r.status = DesignStatus::infeasible;
     return r;

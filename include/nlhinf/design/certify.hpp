@@ -8,9 +8,7 @@
 #include <cstdint>
 #include <limits>
 
-#include "nlhinf/control/hover.hpp"
-#include "nlhinf/control/velocity_attitude.hpp"
-#include "nlhinf/control/velocity_body_rate.hpp"
+#include "nlhinf/control/modes.hpp"
 #include "nlhinf/design/problem.hpp"
 
 namespace nlhinf {
@@ -57,30 +55,18 @@ inline Quaternion<double> sample_quaternion(SplitMix64& rng) noexcept {
 }  // namespace detail
 
 /// λmax of the mode's certificate at the given gains, from the mode class (M of Eq. 28, A of
-/// Eq. 42, Eq. 42 with Σ0 = 0, or A11 for the hover velocity loop). NaN when the mode class
-/// refuses the problem or the gains (e.g. a gain ≤ 0).
+/// Eq. 42, ...: Mode::certificate()). NaN when the mode has no certificate or its create() refuses
+/// the problem or the gains (e.g. a gain ≤ 0).
 [[nodiscard]] inline double certificate_lambda_max(const DesignProblem& problem,
                                                    const ControlGains<double>& g) noexcept {
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  switch (problem.mode) {
-    case DesignMode::velocity_body_rate: {
-      const auto m = VelocityBodyRateModed::create(problem.body, problem.trim, problem.weights, g);
-      return m.ok() ? m.value.certificate().lambda_max : nan;
+  return visit_mode(problem.mode, [&](auto tag) {
+    using M = typename decltype(tag)::template type<double>;
+    if constexpr (ModeProperties<M>::has_certificate) {
+      const auto m = M::create(problem.body, problem.trim, problem.weights, g);
+      if (m.ok()) return double(m.value().certificate().lambda_max);
     }
-    case DesignMode::velocity_attitude: {
-      const auto m = VelocityAttitudeModed::create(problem.body, problem.trim, problem.weights, g);
-      return m.ok() ? m.value.certificate().lambda_max : nan;
-    }
-    case DesignMode::hover: {
-      const auto m = HoverModed::create(problem.body, problem.weights, g);
-      return m.ok() ? m.value.certificate().lambda_max : nan;
-    }
-    case DesignMode::hover_velocity_only: {
-      const auto m = HoverVelocityLoopd::create(problem.body, problem.weights, g);
-      return m.ok() ? m.value.certificate().lambda_max : nan;
-    }
-  }
-  return nan;
+    return std::numeric_limits<double>::quiet_NaN();
+  });
 }
 
 /// What certify() found.
@@ -97,7 +83,8 @@ struct Certification {
 
 /// Recomputes λmax with the mode class and evaluates mode.hjpdi(x) at `samples` states drawn by
 /// SplitMix64(seed): σ, ω of uniform direction and magnitudes 10⁻²…10² (normalized units) and, for
-/// the attitude modes, uniformly random unit quaternions. The same seed gives the same states.
+/// the modes whose law reads the attitude, uniformly random unit quaternions. The same seed gives
+/// the same states.
 [[nodiscard]] inline Certification certify(const DesignProblem& problem, const ControlGains<double>& g, int samples,
                                            std::uint64_t seed) noexcept {
   Certification c;
@@ -107,51 +94,23 @@ struct Certification {
   detail::SplitMix64 rng(seed);
   double worst = -std::numeric_limits<double>::infinity();
   bool negative = true;
-  const auto record = [&](double h, double norm2) {
-    negative = negative && h < 0;
-    const double ratio = h / norm2;
-    if (ratio > worst || ratio != ratio) worst = ratio;
-  };
-  switch (problem.mode) {
-    case DesignMode::velocity_body_rate: {
-      const auto m = VelocityBodyRateModed::create(problem.body, problem.trim, problem.weights, g).value;
+  visit_mode(problem.mode, [&](auto tag) {
+    using M = typename decltype(tag)::template type<double>;
+    if constexpr (ModeProperties<M>::has_certificate) {
+      const M m = M::create(problem.body, problem.trim, problem.weights, g).value();
       for (int i = 0; i < samples; ++i) {
-        Vector6<double> x;
-        x.head<3>() = detail::sample_vector(rng);
-        x.tail<3>() = detail::sample_vector(rng);
-        record(m.hjpdi(x), x.squaredNorm());
+        Deviation<double> d;
+        d.sigma = detail::sample_vector(rng);
+        d.omega = detail::sample_vector(rng);
+        if constexpr (ModeProperties<M>::has_attitude) d.attitude = detail::sample_quaternion(rng);
+        const typename M::State x = M::state(d);
+        const double h = m.hjpdi(x);
+        const double ratio = h / M::certificate_coordinates(x).squaredNorm();
+        negative = negative && h < 0;
+        if (ratio > worst || ratio != ratio) worst = ratio;
       }
-      break;
     }
-    case DesignMode::velocity_attitude: {
-      const auto m = VelocityAttitudeModed::create(problem.body, problem.trim, problem.weights, g).value;
-      for (int i = 0; i < samples; ++i) {
-        const Vector3<double> sigma = detail::sample_vector(rng), omega = detail::sample_vector(rng);
-        const Quaternion<double> q = detail::sample_quaternion(rng);
-        record(m.hjpdi(make_attitude_state(sigma, q, omega)),
-               sigma.squaredNorm() + q.tail<3>().squaredNorm() + omega.squaredNorm());
-      }
-      break;
-    }
-    case DesignMode::hover: {
-      const auto m = HoverModed::create(problem.body, problem.weights, g).value;
-      for (int i = 0; i < samples; ++i) {
-        const Vector3<double> sigma = detail::sample_vector(rng), omega = detail::sample_vector(rng);
-        const Quaternion<double> q = detail::sample_quaternion(rng);
-        record(m.hjpdi(make_attitude_state(sigma, q, omega)),
-               sigma.squaredNorm() + q.tail<3>().squaredNorm() + omega.squaredNorm());
-      }
-      break;
-    }
-    case DesignMode::hover_velocity_only: {
-      const auto m = HoverVelocityLoopd::create(problem.body, problem.weights, g).value;
-      for (int i = 0; i < samples; ++i) {
-        const Vector3<double> sigma = detail::sample_vector(rng), omega = detail::sample_vector(rng);
-        record(m.hjpdi(sigma, omega), sigma.squaredNorm());
-      }
-      break;
-    }
-  }
+  });
   c.hjpdi_samples = samples;
   c.hjpdi_max_ratio = worst;
   c.hjpdi_negative = negative;

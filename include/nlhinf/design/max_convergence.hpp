@@ -10,7 +10,7 @@
 /// J = E exactly; LN_COBYLA is the fallback when SLSQP fails. The lower λmax wins. On the sphere
 /// the problem has 1 (velocity_body_rate) or 2 (attitude and hover modes) degrees of freedom.
 /// For hover the loops compete for the one energy budget, so unlike min_energy this does not
-/// split into the two loops. hover_velocity_only: C̄σ = E, λmax = ¼ m̄ ρσ − k E².
+/// split into the two loops. With one gain (hover_velocity_only) J = E fixes it: C̄σ = E.
 
 #include <cmath>
 #include <limits>
@@ -117,18 +117,18 @@ inline void max_convergence_local(GroupEvaluator& ev, MaxConvergenceData& data, 
   DesignResult r;
   r.target = energy;
   r.problem_status = validate(problem);
-  if (r.problem_status != Status::ok || !(energy > 0) || !std::isfinite(energy)) {
+  if (r.problem_status != Status::ok || !is_valid_energy(energy)) {
     r.status = DesignStatus::invalid_problem;
     return r;
   }
   const DesignOptions& o = options;
   const int n = decision_size(problem.mode);
-  if (problem.mode == DesignMode::hover_velocity_only) {  // one gain: J = C̄σ
+  if (n == 1) {  // one gain: J = that gain
     r.solver = DesignSolver::closed_form;
-    detail::finish_result(r, problem, ControlGains<double>{energy, 0.0, 0.0}, o, detail::DesignTarget::energy_equal);
+    detail::finish_result(r, problem, gains_of(problem.mode, &energy), o, detail::DesignTarget::energy_equal);
     return r;
   }
-  const ControlGains<double> start_gains = detail::scaled_bounds(problem, o.start_margin);
+  const ControlGains<double> start_gains = scaled_bounds(problem, o.start_margin);
   if (!detail::usable_gains(problem.mode, start_gains) || !(o.start_margin > 1)) {
     r.status = DesignStatus::invalid_problem;
     return r;

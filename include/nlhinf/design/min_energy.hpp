@@ -9,8 +9,9 @@
 /// ray until λmax ≤ β, and the best of a scan of rays — each polished by moving along its ray onto
 /// λmax = β exactly (feasible side), with LN_COBYLA as the fallback when SLSQP fails. The smaller
 /// J wins. For hover the groups of the two loops share no gain, so this is the two loops'
-/// separate minimum-energy designs; hover_velocity_only has the closed form
-/// C̄σ = sqrt((¼ m̄ ρσ − β)/k), k = ½(ρu⁻² − γ⁻²).
+/// separate minimum-energy designs. With one gain (hover_velocity_only) the optimum is the
+/// smallest gain with λmax ≤ β, found by bisection along the gain axis to 4 ulps (for the hover
+/// velocity loop it is C̄σ = sqrt((¼ m̄ ρσ − β)/k), k = ½(ρu⁻² − γ⁻², or the floor when β ≥ ¼ m̄ ρσ).
 
 #include <cmath>
 #include <limits>
@@ -106,14 +107,6 @@ inline void min_energy_local(GroupEvaluator& ev, MinEnergyData& data, const Desi
   }
 }
 
-/// hover_velocity_only: λmax = a = ¼ m̄ ρσ − k Cσ² (A11), so the smallest Cσ with a ≤ β is
-/// sqrt((¼ m̄ ρσ − β)/k), or the floor when β ≥ ¼ m̄ ρσ (then every Cσ > 0 meets β).
-inline double velocity_loop_min_energy_gain(const DesignProblem& pr, double beta, double floor) noexcept {
-  const double k = -0.5 * pr.weights.hjpdi_coefficient();
-  const double excess = 0.25 * pr.body.mass() * pr.weights.rho_sigma - beta;
-  return excess > 0 ? std::fmax(std::sqrt(excess / k), floor) : floor;
-}
-
 }  // namespace detail
 
 /// Sec. VII.D.2: the gains of least J = ‖(C̄σ, C̄ω[, C̄ωε])‖ with λmax(certificate) ≤ β, certified.
@@ -131,18 +124,43 @@ inline double velocity_loop_min_energy_gain(const DesignProblem& pr, double beta
   }
   const DesignOptions& o = options;
   const int n = decision_size(problem.mode);
-  const ControlGains<double> start_gains = detail::scaled_bounds(problem, o.start_margin);
+  const ControlGains<double> start_gains = scaled_bounds(problem, o.start_margin);
   if (!detail::usable_gains(problem.mode, start_gains) || !(o.start_margin > 1)) {
     r.status = DesignStatus::invalid_problem;
     return r;
   }
 
-  if (problem.mode == DesignMode::hover_velocity_only) {
-    const double floor = o.gain_floor * start_gains.c_sigma;
-    const double c_sigma = detail::velocity_loop_min_energy_gain(problem, beta, floor);
-    r.solver = DesignSolver::closed_form;
-    r.at_floor[0] = c_sigma <= floor;
-    detail::finish_result(r, problem, ControlGains<double>{c_sigma, 0.0, 0.0}, o, detail::DesignTarget::lambda_at_most);
+  if (n == 1) {  // one gain (hover_velocity_only): the smallest gain with λmax ≤ β
+    // λmax falls as the gain grows (the velocity loop's a = ¼ m̄ ρσ − k Cσ²): bracket and bisect.
+    detail::GroupEvaluator ev(problem);
+    const double start = decision_of(problem.mode, start_gains).p[0];
+    const double floor = o.gain_floor * start;
+    const auto feasible = [&](double gain) {
+      const double p[1] = {gain};
+      return ev.lambda_max(p) <= beta;
+    };
+    double hi = start;
+    while (!feasible(hi) && 2 * hi <= o.max_gain) hi *= 2;
+    double gain = hi;
+    if (!feasible(hi)) {
+      r.solver = DesignSolver::analytic_bounds;  // β below every λmax up to max_gain: the lowest tried
+    } else if (feasible(floor)) {
+      gain = floor;
+      r.solver = DesignSolver::bisection;
+    } else {
+      double lo = floor;
+      while (hi - lo > 4 * std::numeric_limits<double>::epsilon() * hi) {
+        const double mid = 0.5 * (lo + hi);
+        if (mid <= lo || mid >= hi) break;
+        (feasible(mid) ? hi : lo) = mid;
+      }
+      gain = hi;
+      r.solver = DesignSolver::bisection;
+    }
+    r.at_floor[0] = gain <= floor * (1 + 1e-6);
+    r.lambda_evaluations = ev.evaluations();
+    const double p[1] = {gain};
+    detail::finish_result(r, problem, gains_of(problem.mode, p), o, detail::DesignTarget::lambda_at_most);
     return r;
   }
 

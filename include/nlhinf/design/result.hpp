@@ -38,7 +38,8 @@ enum class DesignStatus {
 enum class DesignSolver {
   none = 0,         ///< no point (invalid problem, optimizer failure)
   analytic_bounds,  ///< margin × the analytic bounds (Eqs. 30, 43, 49, 53)
-  closed_form,      ///< an exact formula (hover_velocity_only: one gain, λmax = a)
+  closed_form,      ///< an exact formula (one gain at a fixed J: max_convergence)
+  bisection,        ///< one gain: the smallest with λmax ≤ β, by bisection (min_energy)
   slsqp,            ///< NLopt LD_SLSQP with analytic gradients (then polished, see gain-design.md)
   cobyla,           ///< NLopt LN_COBYLA, the derivative-free fallback
 };
@@ -49,6 +50,7 @@ enum class DesignSolver {
     case DesignSolver::none: return "none";
     case DesignSolver::analytic_bounds: return "analytic_bounds";
     case DesignSolver::closed_form: return "closed_form";
+    case DesignSolver::bisection: return "bisection";
     case DesignSolver::slsqp: return "slsqp";
     case DesignSolver::cobyla: return "cobyla";
   }
@@ -81,7 +83,7 @@ struct DesignResult {
   double J = 0;                    ///< ‖gains the mode uses‖ (normalized, the paper's J)
   double target = 0;               ///< β (min_energy), the energy E (max_convergence) or the margin (bounds)
   bool target_met = false;         ///< λmax ≤ β, or J = E, within target_tolerance
-  bool feasible = false;           ///< λmax < 0 and target_met (CONTRACT.md's `feasible`)
+  bool feasible = false;           ///< λmax < 0 and target_met (docs/cli.md's `feasible`)
   /// at_floor[i] (0 = Cσ, 1 = Cω, 2 = Cωε): that gain ended on its floor (gain_floor × the J scale),
   /// so the optimum is an infimum approached as it → 0 (e.g. max_convergence at a small J).
   bool at_floor[3] = {false, false, false};

@@ -28,7 +28,7 @@ class GroupEvaluator {
   [[nodiscard]] const DesignProblem& problem() const noexcept { return *problem_; }
 
   /// The groups at p (n entries, each > 0).
-  const CertificateGroups& at(const double* p) noexcept {
+  const DecisionGroups& at(const double* p) noexcept {
     bool same = cached_;
     for (int i = 0; i < n_ && same; ++i) same = p[i] == last_[i];
     if (!same) {
@@ -48,12 +48,7 @@ class GroupEvaluator {
   int evaluations_ = 0;
   bool cached_ = false;
   double last_[3] = {0, 0, 0};
-  CertificateGroups cache_;
-};
-
-/// A decision vector of up to 3 gains plus, for max_convergence, the epigraph variable t.
-struct Point {
-  double x[4] = {0, 0, 0, 0};
+  DecisionGroups cache_;
 };
 
 inline double squared_norm(const double* p, int n) noexcept {
@@ -80,7 +75,7 @@ struct Box {
 
 /// unit × the largest gradient norm of the groups at p: how much λmax varies over that scale.
 inline double group_spread(GroupEvaluator& ev, const double* p, double unit) noexcept {
-  const CertificateGroups& g = ev.at(p);
+  const DecisionGroups& g = ev.at(p);
   double spread = 0;
   for (int i = 0; i < g.count; ++i) {
     double s2 = 0;
@@ -130,7 +125,7 @@ inline void min_energy_constraints(unsigned m, double* result, unsigned n, const
   auto* d = static_cast<MinEnergyData*>(data);
   double p[3];
   d->to_gains(x, p, static_cast<int>(n));
-  const CertificateGroups& g = d->evaluator->at(p);
+  const DecisionGroups& g = d->evaluator->at(p);
   double worst = -std::numeric_limits<double>::infinity();
   for (unsigned i = 0; i < m; ++i) {
     result[i] = (g.value[i] - d->beta) / d->spread;
@@ -174,7 +169,7 @@ inline void max_convergence_constraints(unsigned m, double* result, unsigned n, 
   double p[3];
   for (unsigned i = 0; i < gains; ++i) p[i] = d->unit * x[i];
   d->box.clamp(p, p, static_cast<int>(gains));
-  const CertificateGroups& g = d->evaluator->at(p);
+  const DecisionGroups& g = d->evaluator->at(p);
   for (unsigned i = 0; i < m; ++i) {
     result[i] = (g.value[i] - d->offset) / d->spread - x[gains];
     if (grad != nullptr) {
@@ -219,7 +214,7 @@ inline nlopt_result run_local(nlopt_algorithm algorithm, const LocalProblem& lp,
                               int max_evaluations, double* x) noexcept {
   nlopt_opt opt = nlopt_create(algorithm, lp.n);
   if (opt == nullptr) return NLOPT_OUT_OF_MEMORY;
-  const double tolerances[CertificateGroups::capacity] = {1e-12, 1e-12, 1e-12};
+  const double tolerances[DecisionGroups::capacity] = {1e-12, 1e-12, 1e-12};
   nlopt_result r = nlopt_set_lower_bounds(opt, lp.lower);
   if (r > 0) r = nlopt_set_upper_bounds(opt, lp.upper);
   if (r > 0) r = nlopt_set_min_objective(opt, lp.objective, lp.data);

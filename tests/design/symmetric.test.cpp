@@ -1,8 +1,11 @@
-// detail/symmetric_eigenvectors.hpp: the eigen-decomposition behind the analytic gradients of λmax.
+// detail/symmetric.hpp: the eigen-decomposition (Jacobi with accumulated rotations) behind the analytic
+// gradients of λmax.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <limits>
+
 #include <nlhinf/detail/symmetric.hpp>
-#include <nlhinf/detail/symmetric_eigenvectors.hpp>
 
 namespace {
 
