@@ -5,7 +5,7 @@
 set(_sim_debug_optimization $<$<CONFIG:Debug>:-O1>)
 
 nlhinf_add_catch_test(sim_tests
-  SOURCES closed_loop.test.cpp trajectories.test.cpp integrators.test.cpp exponential_rk4.test.cpp
+  SOURCES closed_loop.test.cpp schedule.test.cpp trajectories.test.cpp integrators.test.cpp exponential_rk4.test.cpp
   LIBRARIES nlhinf::sim)
 target_compile_options(sim_tests PRIVATE ${_sim_debug_optimization})
 

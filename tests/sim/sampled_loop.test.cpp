@@ -18,21 +18,22 @@ using V3 = Vector3<double>;
 
 namespace {
 
-template <class Law, class Gust>
-using Sampled = sim::SampledLoop<Law, Gust>;
+template <class Mode, class Gust>
+using Sampled = sim::SampledLoop<Mode, Gust>;
 
-template <class Law, class Gust>
-Sampled<Law, Gust> sampled(const sim::ClosedLoop<Law, Gust>& loop, double rate,
-                           const SaturationLimits<double>& limits = {}) {
-  const auto c = SampledController<typename Law::Mode>::create(loop.law().mode(), limits);
+template <class Mode, class Gust>
+Sampled<Mode, Gust> sampled(const sim::ClosedLoop<Mode, Gust>& loop, double rate,
+                            const SaturationLimits<double>& limits = {}) {
+  const auto c = SampledController<Mode>::create(loop.mode(), limits);
   REQUIRE(c.ok());
-  return Sampled<Law, Gust>(loop, c.value, rate);
+  return Sampled<Mode, Gust>(loop, c.value(), rate);
 }
 
-/// Runs any loop (continuous or sampled) with the gust noise of (seed 1, run 0): the fixture's.
-template <class Loop, bool with_exponential = false>
+/// Runs any loop (continuous or sampled) with the gust noise of (seed 1, run 0), with CVODE or
+/// rk4_hold as o.method says (the fixture's steppers).
+template <class Loop>
 Trajectory<Loop> run(const Loop& loop, const typename Loop::State& x0, const sim::SimulationOptions& o) {
-  return simulate<Loop, with_exponential>(loop, x0, o);
+  return o.method == sim::Method::rk4_hold ? rk4(loop, x0, o) : cvode(loop, x0, o);
 }
 
 /// max over common output times of ‖[σ; ω](sampled) − [σ; ω](continuous)‖∞, each block relative
@@ -56,11 +57,11 @@ TEST_CASE("sampled loop: the held command is the controller's at the last sample
   // F-16 mode 2 at 1.1 x the bounds: its fastest closed-loop pole is λ ≈ 1.9e3 /s, so 2 kHz
   // (λΔt ≈ 0.95 < 2: a stable zero-order hold).
   const Design d = f16_design(Gains::bounds, true);
-  const auto loop = make_loop(d, mode2_law, sim::NoGust<double>{});
+  const auto loop = make_loop<Mode2>(d, sim::NoGust<double>());
   const double rate = 2000;
   const auto s = sampled(loop, rate);
   const Quaternion<double> q0 = quaternion_from_euler(Euler321<double>{0.3, -0.2, 0.1});
-  const auto x0 = s.initial_state(V3(20, -5, 3), V3(0.05, -0.02, 0.04), q0);
+  const auto x0 = initial(s, V3(20, -5, 3), V3(0.05, -0.02, 0.04), q0);
   // Outputs 4 per sample: every 4th on a sample instant.
   const auto tr = run(s, x0, rk4_options(4, 0.025, 0.000125, 0));
   REQUIRE(tr.report.ok());
@@ -71,7 +72,7 @@ TEST_CASE("sampled loop: the held command is the controller's at the last sample
     const Vector6<double> u = decltype(s)::control(x);
     if (i % 4 == 0) {
       // At t_k: the law of Eq. (45) on the state there (σ from Σ − Σ0: rounding of |Σ0| = 500 ft/s).
-      const Vector6<double> law = loop.law().control(x.segment<3>(0), x.segment<3>(3), decltype(s)::attitude(x));
+      const Vector6<double> law = loop.mode().control(Mode2::state(decltype(s)::deviation(x)));
       for (int a = 0; a < 6; ++a) CHECK(u(a) == Approx(law(a)).epsilon(1e-12).margin(1e-9 * law.cwiseAbs().maxCoeff()));
       held = u;
       CHECK(s.sample(x).control == u);
@@ -90,9 +91,9 @@ TEST_CASE(
     "sampled loop: the integrators restart at the union of noise holds and sample instants (rk4_hold, Adams, BDF "
     "agree)") {
   const Design d = f16_design(Gains::paper);  // slow enough for 30 Hz (fastest pole 9.4 /s)
-  const auto loop = make_loop(d, mode1_law, f16_dryden(d, 1750));
+  const auto loop = make_loop<Mode1>(d, f16_dryden(d, 1750));
   const auto s = sampled(loop, 30);  // 1/30 s: not on the 0.01 s hold grid
-  const auto x0 = s.initial_state(V3(10, 2, -1), V3(0.01, 0, -0.01), identity_quaternion<double>());
+  const auto x0 = initial(s, V3(10, 2, -1), V3(0.01, 0, -0.01));
   const auto rk4 = run(s, x0, rk4_options(16, 1.0, 0.1, 0.01));
   const auto adams = run(s, x0, cvode_options(sim::Method::adams, 1.0, 0.1, 0.01, 1e-10, 1e-12));
   const auto bdf = run(s, x0, cvode_options(sim::Method::bdf, 1.0, 0.1, 0.01, 1e-10, 1e-12));
@@ -100,9 +101,9 @@ TEST_CASE(
   REQUIRE(adams.report.ok());
   REQUIRE(bdf.report.ok());
   // Boundaries in (0, 1]: 100 holds, 30 samples, 10 in common (t = 0.1 j): 120 segments.
-  CHECK(rk4.report.statistics.holds == 120);
-  CHECK(adams.report.statistics.holds == 120);
-  CHECK(bdf.report.statistics.holds == 120);
+  CHECK(rk4.report.statistics.segments == 120);
+  CHECK(adams.report.statistics.segments == 120);
+  CHECK(bdf.report.statistics.segments == 120);
   CHECK(decltype(s)::counts(rk4.x.back()).samples == 31);  // t = k/30, k = 0..30
   // Same trajectory to the integrators' accuracy (a missed restart would cost O(Δu) = 1e-2).
   CHECK(vehicle_error(adams, rk4) < 1e-7);
@@ -112,8 +113,7 @@ TEST_CASE(
   constexpr int ng = sim::DrydenGust<double>::state_size;
   const Vector<double, ng> gust_sampled = decltype(s)::continuous_state(rk4.x.back()).segment<ng>(6);
   const Vector<double, ng> gust_continuous =
-      run(loop, loop.initial_state(V3(10, 2, -1), V3(0.01, 0, -0.01), identity_quaternion<double>()),
-          rk4_options(16, 1.0, 0.1, 0.01))
+      run(loop, initial(loop, V3(10, 2, -1), V3(0.01, 0, -0.01)), rk4_options(16, 1.0, 0.1, 0.01))
           .x.back()
           .segment<ng>(6);
   CHECK((gust_sampled - gust_continuous).cwiseAbs().maxCoeff() < 1e-9 * gust_continuous.cwiseAbs().maxCoeff());
@@ -121,13 +121,15 @@ TEST_CASE(
 
 TEST_CASE("sampled loop: exponential_rk4 refuses a sampled loop with a message") {
   const Design d = f16_design();
-  const auto loop = make_loop(d, mode1_law, sim::NoGust<double>{});
+  const auto loop = make_loop<Mode1>(d, sim::NoGust<double>());
   const auto s = sampled(loop, 100);
-  sim::SimulationOptions o = rk4_options(4, 0.1, 0.01, 0);
-  o.method = sim::Method::exponential_rk4;
-  const auto tr = run<decltype(s), true>(s, s.initial_state(V3(1, 0, 0), V3::Zero(), identity_quaternion<double>()), o);
-  CHECK_FALSE(tr.report.ok());
-  CHECK(tr.report.message.find("exponential_rk4") != std::string::npos);
+  for (const sim::Method m : {sim::Method::exponential_rk4, sim::Method::exponential_rk4_gust}) {
+    sim::SimulationOptions o = rk4_options(4, 0.1, 0.01, 0);
+    o.method = m;
+    const auto tr = simulate(s, initial(s, V3(1, 0, 0), V3::Zero()), o);  // sim::simulate's dispatch
+    CHECK(tr.report.status == sim::IntegrationStatus::setup_failure);
+    CHECK(tr.report.message.find("exponential_rk4") != std::string::npos);
+  }
 }
 
 TEST_CASE("sampled loop: tends to the continuous loop at first order in 1/f_s (zero-order hold), 50 to 400 Hz") {
@@ -135,9 +137,9 @@ TEST_CASE("sampled loop: tends to the continuous loop at first order in 1/f_s (z
   // so λΔt ≤ 0.19 at 50 Hz), from a 10 ft/s, 0.05 rad/s error: the state error of a ZOH is O(Δt)
   // (the held u lags the continuous one by u̇ Δt/2 on average).
   const Design d = f16_design(Gains::paper);
-  const auto loop = make_loop(d, mode1_law, sim::NoGust<double>{});
+  const auto loop = make_loop<Mode1>(d, sim::NoGust<double>());
   const Quaternion<double> q0 = identity_quaternion<double>();
-  const auto xc0 = loop.initial_state(V3(10, -4, 3), V3(0.05, -0.03, 0.04), q0);
+  const auto xc0 = initial(loop, V3(10, -4, 3), V3(0.05, -0.03, 0.04), q0);
   const auto o = cvode_options(sim::Method::adams, 10.0, 0.02, 0, 1e-11, 1e-13);
   const auto continuous = run(loop, xc0, o);
   REQUIRE(continuous.report.ok());
@@ -145,7 +147,7 @@ TEST_CASE("sampled loop: tends to the continuous loop at first order in 1/f_s (z
   std::vector<double> errors;
   for (const double f : rates) {
     const auto s = sampled(loop, f);
-    const auto tr = run(s, s.initial_state(V3(10, -4, 3), V3(0.05, -0.03, 0.04), q0), o);
+    const auto tr = run(s, initial(s, V3(10, -4, 3), V3(0.05, -0.03, 0.04), q0), o);
     REQUIRE(tr.report.ok());
     errors.push_back(vehicle_error(tr, continuous));
   }
@@ -169,15 +171,13 @@ TEST_CASE(
   // nearly integrating plant maps x_{k+1} ≈ (1 − λΔt) x_k: unstable once λΔt > 2. The continuous
   // law's certificate says nothing about that; the sample rate has to be chosen with λmax.
   const Design d = f16_design();
-  const auto loop = make_loop(d, mode1_law, sim::NoGust<double>{});
-  const auto x0 = loop.initial_state(V3(10, -4, 3), V3(0.05, -0.03, 0.04), identity_quaternion<double>());
+  const auto loop = make_loop<Mode1>(d, sim::NoGust<double>());
+  const auto x0 = initial(loop, V3(10, -4, 3), V3(0.05, -0.03, 0.04));
   const auto o = rk4_options(4, 1.0, 0.01, 0);
   const auto slow = sampled(loop, 400);   // λΔt ≈ 3.0
   const auto fast = sampled(loop, 1000);  // λΔt ≈ 1.2
-  const auto diverged =
-      run(slow, slow.initial_state(V3(10, -4, 3), V3(0.05, -0.03, 0.04), identity_quaternion<double>()), o);
-  const auto converged =
-      run(fast, fast.initial_state(V3(10, -4, 3), V3(0.05, -0.03, 0.04), identity_quaternion<double>()), o);
+  const auto diverged = run(slow, initial(slow, V3(10, -4, 3), V3(0.05, -0.03, 0.04)), o);
+  const auto converged = run(fast, initial(fast, V3(10, -4, 3), V3(0.05, -0.03, 0.04)), o);
   const auto continuous = run(loop, x0, rk4_options(40, 1.0, 0.01, 0));  // RK4 needs λh < 2.78 there
   CHECK(diverged.report.status == sim::IntegrationStatus::non_finite_state);
   REQUIRE(converged.report.ok());

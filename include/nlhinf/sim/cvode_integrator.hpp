@@ -20,10 +20,12 @@
 ///
 /// Not real-time: this header needs SUNDIALS and allocates (once, at construction).
 
+#include <cmath>
 #include <cstdlib>
 #include <memory>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
@@ -35,25 +37,11 @@
 #include <Eigen/Core>
 
 #include "nlhinf/detail/finite.hpp"
+#include "nlhinf/sim/cvode_options.hpp"
+#include "nlhinf/sim/schedule.hpp"
 #include "nlhinf/sim/status.hpp"
 
 namespace nlhinf::sim {
-
-/// CVODE's linear multistep family.
-enum class CvodeMethod {
-  adams,  ///< Adams–Moulton, orders 1-12, fixed-point (functional) iteration: non-stiff problems
-  bdf,    ///< BDF, orders 1-5, Newton iteration with a dense solver: stiff problems
-};
-
-/// CVODE settings (scenario keys simulation.rtol, atol, max_step, initial_step, max_steps).
-struct CvodeOptions {
-  CvodeMethod method = CvodeMethod::adams;
-  double rtol = 1e-8;         ///< relative tolerance
-  double atol = 1e-10;        ///< absolute tolerance (every component, in its physical unit)
-  double max_step = 0;        ///< largest step (s); 0 = no limit
-  double initial_step = 0;    ///< first step (s); 0 = CVODE's estimate. Later holds reuse CVODE's step.
-  long max_steps = 10000000;  ///< step budget for the whole integration (all holds together)
-};
 
 /// Counters over the whole integration (CVODE's own are reset by every CVodeReInit).
 struct CvodeStatistics {
@@ -65,15 +53,22 @@ struct CvodeStatistics {
   long restarts = 0;  ///< CVodeReInit calls (hold boundaries)
 };
 
-/// How a restart() or advance() went.
-struct CvodeReport {
-  IntegrationStatus status = IntegrationStatus::ok;
-  double time = 0;      ///< the time reached
-  int flag = 0;         ///< CVODE's return flag (CV_SUCCESS = 0, CV_TSTOP_RETURN = 1 are not errors)
-  std::string message;  ///< CVODE's error message and flag name, empty when ok
+/// How a restart(), step() or interpolate() went.
+using CvodeReport = StepReport;
 
-  [[nodiscard]] bool ok() const noexcept { return status == IntegrationStatus::ok; }
+namespace detail {
+/// A system's output-only states (System::output_only_index, output_only_size), or none.
+template <class System, class = void>
+struct output_only {
+  static constexpr int index = 0;
+  static constexpr int size = 0;
 };
+template <class System>
+struct output_only<System, std::void_t<decltype(System::output_only_size)>> {
+  static constexpr int index = System::output_only_index;
+  static constexpr int size = System::output_only_size;
+};
+}  // namespace detail
 
 /// CVODE for a `System` with Scalar = double, fixed-size State, Noise and
 /// `State derivative(const State&, const Noise&) const noexcept`. Neither copyable nor movable
@@ -85,10 +80,13 @@ class CvodeIntegrator {
   using Noise = typename System::Noise;
   static constexpr int size = State::RowsAtCompileTime;
   static_assert(size > 0, "CvodeIntegrator needs a fixed-size state");
+  static constexpr int output_only_index = detail::output_only<System>::index;
+  static constexpr int output_only_size = detail::output_only<System>::size;
 
   /// Creates the SUNDIALS context, vector, CVODE memory and (BDF) matrix and linear solver, or
   /// (Adams) the fixed-point solver. Check setup() before use.
-  CvodeIntegrator(const System& system, const CvodeOptions& options) noexcept : system_(&system), options_(options) {
+  CvodeIntegrator(const System& system, const CvodeOptions& options, CvodeMethod method) noexcept
+      : system_(&system), options_(options), method_(method) {
     setup_ = create();
   }
   CvodeIntegrator(const CvodeIntegrator&) = delete;
@@ -110,7 +108,13 @@ class CvodeIntegrator {
     int flag = 0;
     if (!initialized_) {
       flag = CVodeInit(memory(), &CvodeIntegrator::rhs, t0, y_.get());
-      if (flag == CV_SUCCESS) flag = CVodeSStolerances(memory(), options_.rtol, options_.atol);
+      if (flag == CV_SUCCESS) {
+        if constexpr (output_only_size > 0) {
+          flag = CVodeWFtolerances(memory(), &CvodeIntegrator::error_weights);
+        } else {
+          flag = CVodeSStolerances(memory(), options_.rtol, options_.atol);
+        }
+      }
       if (flag == CV_SUCCESS && linear_solver_)
         flag = CVodeSetLinearSolver(memory(), linear_solver_.get(), matrix_.get());
       if (flag == CV_SUCCESS && nonlinear_solver_) flag = CVodeSetNonlinearSolver(memory(), nonlinear_solver_.get());
@@ -162,18 +166,6 @@ class CvodeIntegrator {
     return r;
   }
 
-  /// Steps until t_stop and writes x(t_stop) into x.
-  [[nodiscard]] CvodeReport advance(double t_stop, State& x) noexcept {
-    for (;;) {
-      CvodeReport r = step(t_stop);  // not const: returned by (automatic) move, it holds a string
-      if (!r.ok()) return r;
-      if (r.flag == CV_TSTOP_RETURN || r.time >= t_stop) {
-        state(x);
-        return r;
-      }
-    }
-  }
-
   /// x(t) from CVODE's interpolating polynomial (CVodeGetDky: within the local error tolerance),
   /// for t within the last step [t_n − h_last, t_n].
   [[nodiscard]] CvodeReport interpolate(double t, State& x) noexcept {
@@ -203,6 +195,7 @@ class CvodeIntegrator {
   }
 
   [[nodiscard]] const CvodeOptions& options() const noexcept { return options_; }
+  [[nodiscard]] CvodeMethod method() const noexcept { return method_; }
 
  private:
   struct ContextDeleter {
@@ -234,13 +227,13 @@ class CvodeIntegrator {
     if (!y_ || !work_) return setup_error("N_VNew_Serial failed");
     N_VConst(0.0, y_.get());
     N_VConst(0.0, work_.get());
-    const int lmm = options_.method == CvodeMethod::bdf ? CV_BDF : CV_ADAMS;
+    const int lmm = method_ == CvodeMethod::bdf ? CV_BDF : CV_ADAMS;
     memory_.reset(CVodeCreate(lmm, context_.get()));
     if (!memory_) return setup_error("CVodeCreate failed");
     if (CVodeSetUserData(memory(), this) != CV_SUCCESS) return setup_error("CVodeSetUserData failed");
     if (CVodeSetErrHandlerFn(memory(), &CvodeIntegrator::error_handler, this) != CV_SUCCESS)
       return setup_error("CVodeSetErrHandlerFn failed");
-    if (options_.method == CvodeMethod::bdf) {
+    if (method_ == CvodeMethod::bdf) {
       matrix_.reset(SUNDenseMatrix(size, size, context_.get()));
       if (!matrix_) return setup_error("SUNDenseMatrix failed");
       linear_solver_.reset(SUNLinSol_Dense(y_.get(), matrix_.get(), context_.get()));
@@ -311,8 +304,31 @@ class CvodeIntegrator {
     }
   }
 
+  /// Error weights for the system's output-only states (System::output_only_index, size: e.g. the
+  /// attitude of a law that does not read it): w_i = c/(rtol|y_i| + atol) for the others, with
+  /// c = sqrt(N/(N − output_only_size)), so that CVODE's weighted RMS norm (which divides by N) is
+  /// that of the other states alone, plus the output-only states' own share with their plain
+  /// weights 1/(rtol|y_i| + atol). While the others set the steps (their errors at the tolerance,
+  /// the output-only ones far below it) the steps are those the loop would take without them; where
+  /// nothing else moves (a trim in a steady turn, a converged loop) the output-only states still
+  /// hold CVODE to their tolerance, which a negligible weight would not (it let CVODE step over a
+  /// 20-s turn at the F-16 trim in a few steps, q off by 0.54).
+  static int error_weights(N_Vector y, N_Vector weights, void* user_data) noexcept {
+    const auto* self = static_cast<const CvodeIntegrator*>(user_data);
+    const double* yy = N_VGetArrayPointer(y);
+    double* w = N_VGetArrayPointer(weights);
+    const double rtol = self->options_.rtol, atol = self->options_.atol;
+    const double scale = std::sqrt(double(size) / double(size - output_only_size));
+    for (int i = 0; i < size; ++i) {
+      const bool output_only = i >= output_only_index && i < output_only_index + output_only_size;
+      w[i] = (output_only ? 1 : scale) * (1 / (rtol * std::abs(yy[i]) + atol));
+    }
+    return 0;
+  }
+
   const System* system_;
   CvodeOptions options_;
+  CvodeMethod method_;
   Noise noise_ = Noise::Zero();
   // Destroyed in reverse order: CVODE memory and solvers before the vector, the context last.
   std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter> context_;
@@ -326,6 +342,63 @@ class CvodeIntegrator {
   CvodeStatistics total_;
   CvodeReport setup_;
   std::string last_error_;
+};
+
+/// CVODE as the stepper of the simulation driver (sim/simulate.hpp): one restart per segment (the
+/// new held input), steps to its end, the outputs inside it interpolated.
+template <class Loop>
+class CvodeStepper {
+ public:
+  using State = typename Loop::State;
+  using Noise = typename Loop::Noise;
+
+  CvodeStepper(const Loop& loop, const CvodeOptions& options, CvodeMethod method) noexcept
+      : integrator_(loop, options, method) {}
+
+  /// Whether CVODE could be set up (status setup_failure otherwise, with a message).
+  [[nodiscard]] const StepReport& setup() const noexcept { return integrator_.setup(); }
+
+  /// Integrates x over the segment s with the input n held; sink(t, x) for each output strictly
+  /// inside it (CVODE's interpolant, within its local error tolerance).
+  template <class Sink>
+  [[nodiscard]] StepReport advance(State& x, const Noise& n, const Segment& s, const std::vector<double>& outputs,
+                                   double tolerance, Sink& sink) noexcept {
+    StepReport r = integrator_.restart(s.begin, x, n);
+    if (!r.ok()) return r;
+    std::size_t j = s.interior_begin;
+    for (;;) {
+      r = integrator_.step(s.end);
+      if (!r.ok()) return r;
+      const bool at_end = r.flag == CV_TSTOP_RETURN || r.time >= s.end;
+      const double reached = at_end ? s.end - tolerance : r.time;
+      while (j < s.interior_end && outputs[j] <= reached) {
+        State y = x;  // (filled by interpolate; initialized for -Wmaybe-uninitialized)
+        r = integrator_.interpolate(outputs[j], y);
+        if (!r.ok()) return r;
+        sink(outputs[j], static_cast<const State&>(y));
+        ++j;
+      }
+      if (at_end) break;
+    }
+    integrator_.state(x);
+    return StepReport{IntegrationStatus::ok, s.end, 0, {}};
+  }
+
+  /// The counters so far.
+  [[nodiscard]] SimulationStatistics statistics() const noexcept {
+    const CvodeStatistics c = integrator_.statistics();
+    SimulationStatistics st;
+    st.steps = c.steps;
+    st.rhs_evaluations = c.rhs_evaluations + c.jacobian_rhs_evaluations;
+    st.jacobian_rhs_evaluations = c.jacobian_rhs_evaluations;
+    st.restarts = c.restarts;
+    st.error_test_failures = c.error_test_failures;
+    st.nonlinear_convergence_failures = c.nonlinear_convergence_failures;
+    return st;
+  }
+
+ private:
+  CvodeIntegrator<Loop> integrator_;
 };
 
 }  // namespace nlhinf::sim

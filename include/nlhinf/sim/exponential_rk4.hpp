@@ -24,7 +24,7 @@
 /// Coefficients for a step h (with M = hL, φ0(M) = e^M, φ_{k+1}(M) = Σ_j M^j/(j + k + 1)!):
 ///   E = e^M, E2 = e^{M/2}, Q = (h/2) φ1(M/2),
 ///   f1 = h (φ1 − 3φ2 + 4φ3)(M), f2 = h (φ2 − 2φ3)(M), f3 = h (4φ3 − φ2)(M)
-/// by scaling and squaring of the φ-functions (ExponentialBlock::compute). One step from x
+/// by the φ-functions of core/matrix_exponential.hpp (ExponentialBlock::compute). One step from x
 /// (d = x − x_ref):
 ///   a = x_ref + E2 d + Q N(x),           b = x_ref + E2 d + Q N(a),
 ///   c = x_ref + E2 (a − x_ref) + Q (2N(b) − N(x)),
@@ -39,6 +39,7 @@
 #include <utility>
 
 #include "nlhinf/core/attitude.hpp"
+#include "nlhinf/core/matrix_exponential.hpp"
 #include "nlhinf/core/status.hpp"
 #include "nlhinf/core/types.hpp"
 #include "nlhinf/detail/finite.hpp"
@@ -54,103 +55,26 @@ struct ExponentialBlock {
   Square f1 = Square::Zero(), f2 = Square::Zero(), f3 = Square::Zero();
   Square h_phi1 = Square::Zero();  ///< h φ1(M) = f1 + 4 f2 + f3: the weight of a constant N
 
-  /// The coefficients of L for step h (see the file comment); NaN when L h is not finite.
-  ///
-  /// Scaling and squaring for the φ-functions (Skaflestad & Wright, "The scaling and modified
-  /// squaring method for matrix functions related to the exponential", Appl. Numer. Math. 59,
-  /// 2009): with Y = M/2^s, s ≥ 1 and ‖Y‖₁ ≤ 1, φ3(Y) by the degree-18 Taylor polynomial
-  /// (truncation < 1/19! relative), φ_k(Y) = I/k! + Y φ_{k+1}(Y) for k = 2, 1, 0, then s doublings
-  ///   φ_k(2Z) = 2^−k [φ0(Z) φ_k(Z) + Σ_{j=1..k} φ_j(Z)/(k − j)!],
-  /// the one before last giving e^{M/2} and φ1(M/2).
+  /// The coefficients of L for step h (see the file comment), from φ0…φ3 of hL and hL/2
+  /// (core/matrix_exponential.hpp); NaN when L h is not finite.
   [[nodiscard]] static ExponentialBlock compute(const Square& l, Scalar h) noexcept {
     ExponentialBlock c;
     if constexpr (N > 0) {
-      // Plain loops rather than Eigen products and expressions: this runs once per run, and the
-      // loops compile in a fraction of the time (this header is instantiated for every loop type).
-      using Array = Scalar[N][N];
-      struct Work {
-        Array y, p0, p1, p2, p3, t0, t1, t2, t3;
-      };
-      Work w{};  // every entry is written before it is read; zeroed once per step size
-      const auto multiply = [](const Array& a, const Array& b, Array& out) noexcept {
-        for (int i = 0; i < N; ++i)
-          for (int j = 0; j < N; ++j) {
-            Scalar sum(0);
-            for (int k = 0; k < N; ++k) sum += a[i][k] * b[k][j];
-            out[i][j] = sum;
-          }
-      };
-      const auto store = [](const Array& a, Scalar scale, Square& out) noexcept {
-        for (int i = 0; i < N; ++i)
-          for (int j = 0; j < N; ++j) out(i, j) = scale * a[i][j];
-      };
-      Scalar norm(0);  // ‖hL‖₁
-      bool finite = true;
-      for (int j = 0; j < N; ++j) {
-        Scalar column(0);
-        for (int i = 0; i < N; ++i) {
-          const Scalar m = l(i, j) * h;
-          finite = finite && std::isfinite(static_cast<double>(m));
-          column += m < Scalar(0) ? -m : m;
-        }
-        norm = column > norm ? column : norm;
-      }
-      if (!finite) {
+      Square m;
+      for (int i = 0; i < N; ++i)
+        for (int j = 0; j < N; ++j) m(i, j) = l(i, j) * h;
+      const PhiFunctions<Scalar, N, 3> phi = phi_functions<3>(m);
+      if (!phi.finite) {
         c.e = c.e_half = c.q = c.f1 = c.f2 = c.f3 = c.h_phi1 =
             Square::Constant(std::numeric_limits<Scalar>::quiet_NaN());
         return c;
       }
-      int s = 1;
-      Scalar scale = Scalar(0.5);
-      while (norm * scale > Scalar(1) && s < 2100) {
-        scale *= Scalar(0.5);
-        ++s;
-      }
-      for (int i = 0; i < N; ++i)
-        for (int j = 0; j < N; ++j) w.y[i][j] = l(i, j) * h * scale;
-      constexpr int degree = 18;
-      // φ3(Y) = Σ_j Y^j/(j + 3)!, Horner: 1/3! (I + Y/4 (I + Y/5 (… (I + Y/(degree + 3))))).
-      for (int i = 0; i < N; ++i)
-        for (int j = 0; j < N; ++j) w.p3[i][j] = i == j ? Scalar(1) : Scalar(0);
-      for (int k = degree; k >= 1; --k) {
-        multiply(w.y, w.p3, w.t0);
-        for (int i = 0; i < N; ++i)
-          for (int j = 0; j < N; ++j) w.p3[i][j] = (i == j ? Scalar(1) : Scalar(0)) + w.t0[i][j] / Scalar(k + 3);
-      }
-      for (int i = 0; i < N; ++i)
-        for (int j = 0; j < N; ++j) w.p3[i][j] /= Scalar(6);
-      // φ_k(Y) = I/k! + Y φ_{k+1}(Y), k = 2, 1, 0.
-      multiply(w.y, w.p3, w.t0);
-      for (int i = 0; i < N; ++i)
-        for (int j = 0; j < N; ++j) w.p2[i][j] = (i == j ? Scalar(0.5) : Scalar(0)) + w.t0[i][j];
-      multiply(w.y, w.p2, w.t0);
-      for (int i = 0; i < N; ++i)
-        for (int j = 0; j < N; ++j) w.p1[i][j] = (i == j ? Scalar(1) : Scalar(0)) + w.t0[i][j];
-      multiply(w.y, w.p1, w.t0);
-      for (int i = 0; i < N; ++i)
-        for (int j = 0; j < N; ++j) w.p0[i][j] = (i == j ? Scalar(1) : Scalar(0)) + w.t0[i][j];
-      for (int step = 0; step < s; ++step) {
-        if (step + 1 == s) {  // the φ's at M/2
-          store(w.p0, Scalar(1), c.e_half);
-          store(w.p1, h / Scalar(2), c.q);
-        }
-        multiply(w.p0, w.p3, w.t3);
-        multiply(w.p0, w.p2, w.t2);
-        multiply(w.p0, w.p1, w.t1);
-        multiply(w.p0, w.p0, w.t0);
-        for (int i = 0; i < N; ++i)
-          for (int j = 0; j < N; ++j) {
-            const Scalar q1 = w.p1[i][j], q2 = w.p2[i][j], q3 = w.p3[i][j];
-            w.p3[i][j] = (w.t3[i][j] + q1 / Scalar(2) + q2 + q3) / Scalar(8);
-            w.p2[i][j] = (w.t2[i][j] + q1 + q2) / Scalar(4);
-            w.p1[i][j] = (w.t1[i][j] + q1) / Scalar(2);
-            w.p0[i][j] = w.t0[i][j];
-          }
-      }
-      store(w.p0, Scalar(1), c.e);
+      c.e = phi.at_full[0];
+      c.e_half = phi.at_half[0];
       for (int i = 0; i < N; ++i)
         for (int j = 0; j < N; ++j) {
-          const Scalar q1 = w.p1[i][j], q2 = w.p2[i][j], q3 = w.p3[i][j];
+          c.q(i, j) = h / Scalar(2) * phi.at_half[1](i, j);
+          const Scalar q1 = phi.at_full[1](i, j), q2 = phi.at_full[2](i, j), q3 = phi.at_full[3](i, j);
           c.f1(i, j) = h * (q1 - Scalar(3) * q2 + Scalar(4) * q3);
           c.f2(i, j) = h * (q2 - Scalar(2) * q3);
           c.f3(i, j) = h * (Scalar(4) * q3 - q2);
@@ -174,83 +98,18 @@ struct ExponentialBlock {
   }
 };
 
-/// φ_0 … φ_K of M and of M/2 (φ_0 = e^M, φ_{k+1}(M) = Σ_j M^j/(j + k + 1)!), by the scaling and
-/// squaring of ExponentialBlock::compute generalized to any K: φ_K(Y) by its degree-18 Taylor
-/// polynomial at ‖Y‖₁ ≤ 1, φ_k(Y) = I/k! + Y φ_{k+1}(Y) downwards, then s ≥ 1 doublings
-///   φ_k(2Z) = 2^−k [φ0(Z) φ_k(Z) + Σ_{j=1..k} φ_j(Z)/(k − j)!].
-/// A setup step (plain loops, as in ExponentialBlock); false when M is not finite.
-template <int K, class Scalar, int N>
-[[nodiscard]] bool phi_functions(const Matrix<Scalar, N, N>& m, std::array<Matrix<Scalar, N, N>, K + 1>& at_m,
-                                 std::array<Matrix<Scalar, N, N>, K + 1>& at_half) noexcept {
-  static_assert(K >= 1 && K < 16, "phi_functions: 1 <= K < 16");
-  using Square = Matrix<Scalar, N, N>;
-  Scalar norm(0);
-  for (int j = 0; j < N; ++j) {
-    Scalar column(0);
-    for (int i = 0; i < N; ++i) {
-      if (!std::isfinite(static_cast<double>(m(i, j)))) return false;
-      column += m(i, j) < Scalar(0) ? -m(i, j) : m(i, j);
-    }
-    norm = column > norm ? column : norm;
-  }
-  int s = 1;
-  Scalar scale = Scalar(0.5);
-  while (norm * scale > Scalar(1) && s < 2100) {
-    scale *= Scalar(0.5);
-    ++s;
-  }
-  const auto multiply = [](const Square& a, const Square& b, Square& out) noexcept {
-    for (int i = 0; i < N; ++i)
-      for (int j = 0; j < N; ++j) {
-        Scalar sum(0);
-        for (int k = 0; k < N; ++k) sum += a(i, k) * b(k, j);
-        out(i, j) = sum;
-      }
-  };
-  Square y = Square::Zero(), t = Square::Zero();
-  for (int i = 0; i < N; ++i)
-    for (int j = 0; j < N; ++j) y(i, j) = m(i, j) * scale;
-  std::array<Scalar, K + 1> factorial{};  // k!
-  factorial[0] = Scalar(1);
-  for (int k = 1; k <= K; ++k) factorial[k] = factorial[k - 1] * Scalar(k);
-  std::array<Square, K + 1>& phi = at_m;  // φ_k(Y), doubled in place
-  constexpr int degree = 18;
-  phi[K] = Square::Identity();
-  for (int j = degree; j >= 1; --j) {
-    multiply(y, phi[K], t);
-    for (int i = 0; i < N; ++i)
-      for (int l = 0; l < N; ++l) phi[K](i, l) = (i == l ? Scalar(1) : Scalar(0)) + t(i, l) / Scalar(j + K);
-  }
-  for (int i = 0; i < N; ++i)
-    for (int l = 0; l < N; ++l) phi[K](i, l) /= factorial[K];
-  for (int k = K - 1; k >= 0; --k) {
-    multiply(y, phi[k + 1], t);
-    for (int i = 0; i < N; ++i)
-      for (int l = 0; l < N; ++l) phi[k](i, l) = (i == l ? Scalar(1) / factorial[k] : Scalar(0)) + t(i, l);
-  }
-  std::array<Square, K + 1> old{};
-  for (int step = 0; step < s; ++step) {
-    if (step + 1 == s) at_half = phi;
-    old = phi;
-    for (int k = K; k >= 0; --k) {
-      multiply(old[0], old[k], t);
-      for (int j = 1; j <= k; ++j) t += old[j] / factorial[k - j];
-      phi[k] = t / Scalar(1 << k);
-    }
-  }
-  return true;
-}
-
-/// ETDRK4 for a sim::ClosedLoop (or any System with the same state layout: Scalar, State, Noise,
-/// size, gust_index, gust_size, derivative(x, n), initial_state(σ, ω, q)).
+/// ETDRK4 for a sim::ClosedLoop: its layout (size, gust_index, gust_size, linear_size), derivative,
+/// derivative_without_gust_rows and trim_state.
 template <class Loop>
 class ExponentialRk4 {
  public:
   using Scalar = typename Loop::Scalar;
   using State = typename Loop::State;
   using Noise = typename Loop::Noise;
-  /// The linear block: the vehicle (σ, ω and q) and the gust filters; the quadratures after it.
-  static constexpr int linear_size = Loop::gust_index + Loop::gust_size;
+  /// The linear block: the states the loop feeds back on (σ, ω, and q when the law reads it) and the
+  /// gust filters; after it, integrated with RK4's weights (L = 0 there), the attitude of a law that
+  /// does not read it and the integrals (the "tail").
+  static constexpr int linear_size = Loop::linear_size;
   using Block = ExponentialBlock<Scalar, linear_size>;
   using Jacobian = typename Block::Square;
 
@@ -280,8 +139,6 @@ class ExponentialRk4 {
     GustQuadrature quadrature;  ///< used only when created with gust_quadrature
   };
 
-  ExponentialRk4() noexcept = default;
-
   /// Linearizes `loop` at its trim and computes the coefficients for steps of h. The loop is
   /// copied (a small value type). `gust_quadrature`: integrate the gust-only forcing separately
   /// (step_with_gust_quadrature; the method `exponential_rk4_gust`). Status::non_finite_input when
@@ -289,11 +146,8 @@ class ExponentialRk4 {
   /// number > 0.
   [[nodiscard]] static Result<ExponentialRk4> create(const Loop& loop, Scalar h,
                                                      bool gust_quadrature = false) noexcept {
-    ExponentialRk4 r;
-    if (!(h > Scalar(0)) || !std::isfinite(static_cast<double>(h))) return {Status::non_positive_sample_time, r};
-    r.loop_ = loop;
-    r.gust_quadrature_ = gust_quadrature;
-    r.reference_ = loop.initial_state(Vector3<Scalar>::Zero(), Vector3<Scalar>::Zero(), identity_quaternion<Scalar>());
+    if (!(h > Scalar(0)) || !std::isfinite(static_cast<double>(h))) return Status::non_positive_sample_time;
+    ExponentialRk4 r(loop, gust_quadrature);
     const Noise zero = Noise::Zero();
     // Central differences with step 1e-6 (the reference entries are 0 or 1): truncation
     // O(1e-12 |f'''|), rounding O(1e-10 |f|). Either only moves a little stiffness from L to N.
@@ -304,14 +158,14 @@ class ExponentialRk4 {
       const State column = (loop.derivative(plus, zero) - loop.derivative(minus, zero)) / Scalar(2e-6);
       r.l_.col(j) = column.template head<linear_size>();
     }
-    if (!nlhinf::detail::all_finite(r.l_)) return {Status::non_finite_input, r};
+    if (!nlhinf::detail::all_finite(r.l_)) return Status::non_finite_input;
     // step() relies on the gust filters not seeing the vehicle (ClosedLoop's gust models).
     if constexpr (Loop::gust_size > 0 && Loop::gust_index > 0)
       if (!r.l_.template bottomLeftCorner<Loop::gust_size, Loop::gust_index>().isZero(Scalar(0)))
-        return {Status::non_finite_input, r};
+        return Status::non_finite_input;
     r.main_ = r.coefficients(h);
-    if (!r.main_.block.finite() || !r.quadrature_finite(r.main_.quadrature)) return {Status::non_finite_input, r};
-    return {Status::ok, r};
+    if (!r.main_.block.finite() || !r.quadrature_finite(r.main_.quadrature)) return Status::non_finite_input;
+    return r;
   }
 
   /// The coefficients for another step size (a short last hold, an output inside a hold).
@@ -373,7 +227,7 @@ class ExponentialRk4 {
     State a = x;
     a.template head<vehicle_size>() = ref_v + e2d + vehicle_block(k.q).lazyProduct(vehicle_part(nx)) + q_g;
     set_gust(a, a_g);
-    a.template tail<quadrature_size>() += half * nx.template tail<quadrature_size>();
+    a.template tail<tail_size>() += half * nx.template tail<tail_size>();
     // Stages a and b share their gust state, hence the gust columns of L (x − x_ref).
     const VehicleVector l_a_g = vehicle_gust(l_, GustVector(a_g - gust_part(reference_)));
     const State na = vehicle_remainder(a, n, l_a_g);
@@ -381,7 +235,7 @@ class ExponentialRk4 {
     State b = x;
     b.template head<vehicle_size>() = ref_v + e2d + vehicle_block(k.q).lazyProduct(vehicle_part(na)) + q_g;
     set_gust(b, a_g);
-    b.template tail<quadrature_size>() += half * na.template tail<quadrature_size>();
+    b.template tail<tail_size>() += half * na.template tail<tail_size>();
     const State nb = vehicle_remainder(b, n, l_a_g);
 
     State cs = a;
@@ -390,8 +244,8 @@ class ExponentialRk4 {
         ref_v + vehicle_rows(k.e_half, av, GustVector(a_g - gust_part(reference_))) +
         vehicle_block(k.q).lazyProduct(VehicleVector(Scalar(2) * vehicle_part(nb) - vehicle_part(nx))) + q_g;
     set_gust(cs, end_g);
-    cs.template tail<quadrature_size>() +=
-        half * (Scalar(2) * nb.template tail<quadrature_size>() - nx.template tail<quadrature_size>());
+    cs.template tail<tail_size>() +=
+        half * (Scalar(2) * nb.template tail<tail_size>() - nx.template tail<tail_size>());
     const State nc = vehicle_remainder(cs, n, vehicle_gust(l_, GustVector(end_g - gust_part(reference_))));
 
     State out;
@@ -401,7 +255,7 @@ class ExponentialRk4 {
         vehicle_block(k.f3).lazyProduct(vehicle_part(nc)) + phi1_g;
     set_gust(out, end_g);
     // The weights for L = 0 (the quadratures): h/6 (1, 2, 2, 1), classical RK4.
-    out.template tail<quadrature_size>() = quadrature_step(x, nx, na, nb, nc, h);
+    out.template tail<tail_size>() = quadrature_step(x, nx, na, nb, nc, h);
     return out;
   }
 
@@ -458,7 +312,7 @@ class ExponentialRk4 {
     State a = x;
     a.template head<vehicle_size>() = ref_v + e2d + vehicle_block(k.q).lazyProduct(nx_r) + q_g + p_half;
     set_gust(a, a_g);
-    a.template tail<quadrature_size>() += half * nx.template tail<quadrature_size>();
+    a.template tail<tail_size>() += half * nx.template tail<tail_size>();
     const VehicleVector l_a_g = vehicle_gust(l_, node_g[2]);
     const State na = vehicle_remainder(a, n, l_a_g);
     const VehicleVector na_r = vehicle_part(na) - forcing[2];
@@ -466,7 +320,7 @@ class ExponentialRk4 {
     State b = x;
     b.template head<vehicle_size>() = ref_v + e2d + vehicle_block(k.q).lazyProduct(na_r) + q_g + p_half;
     set_gust(b, a_g);
-    b.template tail<quadrature_size>() += half * na.template tail<quadrature_size>();
+    b.template tail<tail_size>() += half * na.template tail<tail_size>();
     const State nb = vehicle_remainder(b, n, l_a_g);
     const VehicleVector nb_r = vehicle_part(nb) - forcing[2];
 
@@ -476,8 +330,8 @@ class ExponentialRk4 {
                                        vehicle_block(k.q).lazyProduct(VehicleVector(Scalar(2) * nb_r - nx_r)) + q_g +
                                        p_end;
     set_gust(cs, end_g);
-    cs.template tail<quadrature_size>() +=
-        half * (Scalar(2) * nb.template tail<quadrature_size>() - nx.template tail<quadrature_size>());
+    cs.template tail<tail_size>() +=
+        half * (Scalar(2) * nb.template tail<tail_size>() - nx.template tail<tail_size>());
     const State nc = vehicle_remainder(cs, n, vehicle_gust(l_, node_g[4]));
     const VehicleVector nc_r = vehicle_part(nc) - forcing[4];
 
@@ -486,14 +340,14 @@ class ExponentialRk4 {
                                         vehicle_block(k.f2).lazyProduct(VehicleVector(Scalar(2) * (na_r + nb_r))) +
                                         vehicle_block(k.f3).lazyProduct(nc_r) + phi1_g + p_end;
     set_gust(out, end_g);
-    out.template tail<quadrature_size>() = quadrature_step(x, nx, na, nb, nc, h);
+    out.template tail<tail_size>() = quadrature_step(x, nx, na, nb, nc, h);
     return out;
   }
 
  private:
   static constexpr int vehicle_size = Loop::gust_index;
   static constexpr int gust_size = Loop::gust_size;
-  static constexpr int quadrature_size = Loop::size - linear_size;
+  static constexpr int tail_size = Loop::size - linear_size;
   using VehicleVector = Vector<Scalar, vehicle_size>;
   using GustVector = Vector<Scalar, gust_size>;
 
@@ -526,8 +380,10 @@ class ExponentialRk4 {
       q.e_three_quarters = gust_block(three.e);
       q.phi_three_quarters = gust_block(three.h_phi1);
     }
-    std::array<VehicleSquare, gust_nodes + 1> at_h{}, at_half{};
-    if (!phi_functions<gust_nodes>(VehicleSquare(vehicle_block(l_) * h), at_h, at_half)) return q;
+    const PhiFunctions<Scalar, vehicle_size, gust_nodes> phi = phi_functions<gust_nodes>(VehicleSquare(vehicle_block(l_) * h));
+    if (!phi.finite) return q;
+    const std::array<VehicleSquare, gust_nodes + 1>& at_h = phi.at_full;
+    const std::array<VehicleSquare, gust_nodes + 1>& at_half = phi.at_half;
     // Monomial coefficients c_jk of the Lagrange polynomials of the nodes t_j = j/(gust_nodes − 1).
     std::array<std::array<Scalar, gust_nodes>, gust_nodes> c{};
     for (int j = 0; j < gust_nodes; ++j) {
@@ -577,21 +433,15 @@ class ExponentialRk4 {
   [[nodiscard]] static Vector<Scalar, Loop::size - linear_size> quadrature_step(const State& x, const State& nx,
                                                                                 const State& na, const State& nb,
                                                                                 const State& nc, Scalar h) noexcept {
-    return x.template tail<quadrature_size>() +
-           (h / Scalar(6)) * (nx.template tail<quadrature_size>() +
-                              Scalar(2) * (na.template tail<quadrature_size>() + nb.template tail<quadrature_size>()) +
-                              nc.template tail<quadrature_size>());
+    return x.template tail<tail_size>() +
+           (h / Scalar(6)) * (nx.template tail<tail_size>() +
+                              Scalar(2) * (na.template tail<tail_size>() + nb.template tail<tail_size>()) +
+                              nc.template tail<tail_size>());
   }
 
-  /// f without the gust rows where the loop offers it (sim::ClosedLoop), else f.
-  template <class L = Loop>
-  [[nodiscard]] auto derivative_without_gust_rows(const State& x, const Noise& n) const noexcept
-      -> decltype(std::declval<const L&>().derivative_without_gust_rows(x, n)) {
+  /// f without the gust rows (ClosedLoop::derivative_without_gust_rows).
+  [[nodiscard]] State derivative_without_gust_rows(const State& x, const Noise& n) const noexcept {
     return loop_.derivative_without_gust_rows(x, n);
-  }
-  template <class L = Loop, class... Ignored>
-  [[nodiscard]] State derivative_without_gust_rows(const State& x, const Noise& n, Ignored...) const noexcept {
-    return loop_.derivative(x, n);
   }
   [[nodiscard]] static VehicleVector vehicle_part(const State& v) noexcept { return v.template head<vehicle_size>(); }
   [[nodiscard]] static GustVector gust_part(const State& v) noexcept {
@@ -642,11 +492,14 @@ class ExponentialRk4 {
     return VehicleVector(vehicle_block(m).lazyProduct(v)) + vehicle_gust(m, g);
   }
 
+  ExponentialRk4(const Loop& loop, bool gust_quadrature) noexcept
+      : loop_(loop), reference_(loop.trim_state()), gust_quadrature_(gust_quadrature) {}
+
   Loop loop_;
-  State reference_ = State::Zero();
+  State reference_;
   Jacobian l_ = Jacobian::Zero();
   Coefficients main_;
-  bool gust_quadrature_ = false;
+  bool gust_quadrature_;
 };
 
 }  // namespace nlhinf::sim

@@ -14,12 +14,12 @@
 ///   counter_index + 2      samples whose measurement the controller rejected
 ///
 /// all with zero derivative, so any integrator carries them unchanged between samples; only
-/// hold(x) (called by sim::simulate at every sample instant) changes them. Between samples the
-/// plant is Eq. (14) with the held u: dx_c/dt = f_open(x_c, n) + [u_σ/m_s; I_M⁻¹u_ω; 0; ...],
-/// f_open the ClosedLoop's right-hand side at u = 0, and the ∫z̄ᵀz̄ integral gets ρu²ūᵀū of the
-/// held ū (ERRATA 14), so every metric of the continuous loop is defined the same way.
+/// hold(x) (called by the simulation driver at every sample instant) changes them. Between samples
+/// the plant is the ClosedLoop's right-hand side with the held u in place of the law's, so the
+/// ∫z̄ᵀz̄ integral gets ρu²ūᵀū of the held ū (ERRATA 14): every metric of the continuous loop is
+/// defined the same way.
 ///
-/// sim::simulate restarts its integrator at the union of noise-hold and sample boundaries;
+/// The driver restarts its integrator at the union of noise-hold and sample boundaries;
 /// exponential_rk4 (which linearizes a ClosedLoop about the trim with the law inside) refuses
 /// this loop.
 
@@ -38,47 +38,39 @@ struct SampleCounts {
   double rejected = 0;   ///< updates whose measurement was rejected
 };
 
-/// `Law` is one of closed_loop.hpp's mode laws (it has `Mode`); the controller is
-/// SampledController<Law::Mode>.
-template <class Law, class Gust>
+/// The closed loop of `Mode` and `Gust` with SampledController<Mode> in place of the continuous law.
+template <class Mode, class Gust>
 class SampledLoop {
  public:
-  using Continuous = ClosedLoop<Law, Gust>;
+  using Continuous = ClosedLoop<Mode, Gust>;
   using Scalar = typename Continuous::Scalar;
-  using LawType = Law;
+  using ModeType = Mode;
   using GustType = Gust;
-  using Controller = SampledController<typename Law::Mode>;
-  static constexpr bool is_sampled = true;  ///< sim::simulate: call hold(x) at t_k = k/sample_rate()
-  static constexpr int attitude_size = Continuous::attitude_size;
+  using Controller = SampledController<Mode>;
+  static constexpr bool is_sampled = true;  ///< the driver calls hold(x) at t_k = k/sample_rate()
+  static constexpr int attitude_index = Continuous::attitude_index;
+  static constexpr int linear_size = Continuous::linear_size;  ///< as the continuous loop's
   static constexpr int continuous_size = Continuous::size;
   static constexpr int command_index = continuous_size;
   static constexpr int counter_index = continuous_size + 6;
   static constexpr int size = continuous_size + 9;
+  static constexpr int output_only_index = Continuous::output_only_index;
+  static constexpr int output_only_size = Continuous::output_only_size;
   using State = Vector<Scalar, size>;
   using Noise = typename Continuous::Noise;
   using Sample = LoopSample<Scalar>;
 
-  SampledLoop() noexcept = default;
-
-  /// `loop` the continuous loop (vehicle, trim, law, gust model, normalization); `controller`
-  /// the sampled law that replaces loop's law (normally built from loop.law().mode()); sample
-  /// rate f_s > 0 (Hz).
+  /// `loop` the continuous loop (vehicle, trim, mode, gust model, normalization); `controller`
+  /// the sampled law that replaces the loop's law (normally built from loop.mode()); sample rate
+  /// f_s > 0 (Hz).
   SampledLoop(const Continuous& loop, const Controller& controller, Scalar sample_rate) noexcept
-      : open_(loop.uncontrolled()), controller_(controller), sample_rate_(sample_rate) {
-    const Normalization<Scalar>& n = loop.normalization();
-    inverse_time_ = Scalar(1) / n.time();
-    inverse_force_ = Scalar(1) / n.force();
-    inverse_moment_ = Scalar(1) / n.moment();
-    rho_u_squared_ = loop.law().weights().rho_u * loop.law().weights().rho_u;
-    inverse_mass_ = Scalar(1) / loop.body().mass();
-  }
+      : open_(loop.uncontrolled()), controller_(controller), sample_rate_(sample_rate) {}
 
   [[nodiscard]] Scalar sample_rate() const noexcept { return sample_rate_; }
   [[nodiscard]] const Controller& controller() const noexcept { return controller_; }
   [[nodiscard]] const MassProperties<Scalar>& body() const noexcept { return open_.body(); }
   [[nodiscard]] const Trim<Scalar>& trim() const noexcept { return open_.trim(); }
-  [[nodiscard]] const Law& law() const noexcept { return open_.law(); }
-  [[nodiscard]] const Law& normalized_law() const noexcept { return open_.normalized_law(); }
+  [[nodiscard]] const Mode& mode() const noexcept { return open_.mode(); }
   [[nodiscard]] const Normalization<Scalar>& normalization() const noexcept { return open_.normalization(); }
   [[nodiscard]] const Gust& gust() const noexcept { return open_.gust(); }
   /// False for the open-loop twin (every sample holds u = 0).
@@ -91,18 +83,21 @@ class SampledLoop {
     return twin;
   }
 
-  /// x(0) as the continuous loop's, held command and counters zero (sim::simulate takes the first
+  /// x(0) as the continuous loop's, held command and counters zero (the driver takes the first
   /// sample at t = 0 before the first output).
-  [[nodiscard]] State initial_state(const Vector3<Scalar>& sigma, const Vector3<Scalar>& omega,
-                                    const Quaternion<Scalar>& q) const noexcept {
+  [[nodiscard]] State initial_state(const Deviation<Scalar>& d) const noexcept {
     State x = State::Zero();
-    x.template head<continuous_size>() = open_.initial_state(sigma, omega, q);
+    x.template head<continuous_size>() = open_.initial_state(d);
     return x;
   }
+  [[nodiscard]] State trim_state() const noexcept { return initial_state(Deviation<Scalar>{}); }
 
   /// The continuous loop's part of x.
   [[nodiscard]] static typename Continuous::State continuous_state(const State& x) noexcept {
     return x.template head<continuous_size>();
+  }
+  [[nodiscard]] static Deviation<Scalar> deviation(const State& x) noexcept {
+    return Continuous::deviation(continuous_state(x));
   }
   [[nodiscard]] static Quaternion<Scalar> attitude(const State& x) noexcept {
     return Continuous::attitude(continuous_state(x));
@@ -115,10 +110,11 @@ class SampledLoop {
 
   /// What the sensors read at x: Σ = Σ0 + σ, Ω = Ω0 + ω, q.
   [[nodiscard]] Measurement<Scalar> measurement(const State& x) const noexcept {
+    const Deviation<Scalar> d = deviation(x);
     Measurement<Scalar> m;
-    m.velocity = trim().velocity + x.template segment<3>(Continuous::sigma_index);
-    m.body_rate = trim().body_rate + x.template segment<3>(Continuous::omega_index);
-    m.attitude = attitude(x);
+    m.velocity = trim().velocity + d.sigma;
+    m.body_rate = trim().body_rate + d.omega;
+    m.attitude = d.attitude;
     return m;
   }
 
@@ -151,17 +147,10 @@ class SampledLoop {
     return open_.disturbance(continuous_state(x));
   }
 
-  /// ẋ with the command held: Eq. (14) with u + d (the ClosedLoop's at u = 0, plus B u).
+  /// ẋ with the command held: Eq. (14) with the held u + d (ClosedLoop::derivative_with_command).
   [[nodiscard]] State derivative(const State& x, const Noise& n) const noexcept {
-    const Vector6<Scalar> u = control(x);
     State dx;
-    dx.template head<continuous_size>() = open_.derivative(continuous_state(x), n);
-    dx.template segment<3>(Continuous::sigma_index) += u.template head<3>() * inverse_mass_;  // Eq. (14), u_σ/m_s
-    dx.template segment<3>(Continuous::omega_index) +=
-        body().inertia_inverse().lazyProduct(Vector3<Scalar>(u.template tail<3>()));  // Eq. (14), I_M⁻¹u_ω
-    const Scalar u_bar_squared =
-        (u.template head<3>() * inverse_force_).squaredNorm() + (u.template tail<3>() * inverse_moment_).squaredNorm();
-    dx(Continuous::quadrature_index + 2) += rho_u_squared_ * u_bar_squared * inverse_time_;  // z̄ = [h̄1; ρu ū]
+    dx.template head<continuous_size>() = open_.derivative_with_command(continuous_state(x), n, control(x));
     dx.template tail<9>().setZero();
     return dx;
   }
@@ -180,13 +169,8 @@ class SampledLoop {
  private:
   Continuous open_;  // the loop at u = 0: the held command is added in derivative()
   Controller controller_;
-  Scalar sample_rate_ = Scalar(100);
+  Scalar sample_rate_;
   bool controlled_ = true;
-  Scalar inverse_time_ = Scalar(1);
-  Scalar inverse_force_ = Scalar(1);
-  Scalar inverse_moment_ = Scalar(1);
-  Scalar rho_u_squared_ = Scalar(1);
-  Scalar inverse_mass_ = Scalar(1);
 };
 
 }  // namespace nlhinf::sim
