@@ -90,7 +90,7 @@ foreach(scenario f16_velocity_body_rate f16_velocity_body_rate_bounds f16_veloci
   nlhinf_cli_test("check accepts the shipped scenario ${scenario}.toml"
     ARGS check ${_scenarios}/${scenario}.toml STDOUT "^ok\n$" STDERR "^$")
 endforeach()
-nlhinf_cli_test("check accepts the example scenario of CONTRACT.md (every key of the contract)"
+nlhinf_cli_test("check accepts the example scenario of docs/cli.md (every key of the contract)"
   ARGS check ${_cli_data}/contract_example.toml STDOUT "^ok\n$" STDERR "^$")
 nlhinf_cli_test("check accepts an open_loop scenario (valid to run, nothing to design)"
   ARGS check ${_bad}/open_loop_design.toml STDOUT "^ok\n$")
@@ -149,15 +149,15 @@ nlhinf_cli_test("--set overrides a key of the vehicle file"
 # ---- run -------------------------------------------------------------------------------------
 set(_run_header "t,u,v,w,p,q,r,U,V,W,P,Q,R,eta,eps1,eps2,eps3,fx,fy,fz,l,m,n,dx,dy,dz,dl,dm,dn,gu,gv,gw,gp,gq,gr,h1,E")
 set(_gust ${_scenarios}/f16_gust_L1750.toml)
-nlhinf_cli_test("run f16_gust_L1750 (0.2 s): metadata, the run CSV header of CONTRACT.md, 21 rows from t = 0 at the trim"
+nlhinf_cli_test("run f16_gust_L1750 (0.2 s): metadata, the run CSV header of docs/cli.md, 21 rows from t = 0 at the trim"
   ARGS run ${_gust} --set simulation.duration=0.2
   STDOUT "^# nlhinf ${PROJECT_VERSION}\n# scenario: [^\n]*f16_gust_L1750.toml\n# set: simulation.duration=0.2\n"
          "\n# mode: velocity_body_rate, design: bounds[^\n]*c_sigma_bar = 0\\.8981[^\n]*\\(certified\\)\n"
          "\n# disturbance: dryden[^\n]*L_w = 1750 ft, sigma_w = 21 ft/s \\(Eq\\. 55\\)[^\n]*seed 1\n"
          "\n# integrator: exponential_rk4_gust, 2 steps per 0\\.01 s hold" "\n${_run_header}\n0,0,0,0,0,0,0,500,20,2,0\\.1,0\\.1,0\\.1,1,0,0,0,"
          "\n0\\.2,[^\n]+\n$"
-  STDERR "^run: 0\\.2 s, 21 output rows\n" "rms h1 = [0-9]" "L2 gain \\(normalized[^\n]*= [0-9.]+; open loop \\(u = 0, same gusts\\) = [0-9]"
-         "integrator statistics: 40 steps, 360 right-hand sides, 20 holds \\(18 right-hand sides per hold\\)" "wall time: "
+  STDERR "^run: 0\\.2 s, 21 output rows, units imperial \\(slug, ft, s, lbf; angles in rad\\)\n" "rms h1 = [0-9]" "L2 gain \\(normalized[^\n]*= [0-9.]+; open loop \\(u = 0, same gusts\\) = [0-9]"
+         "integrator statistics: 40 steps, 360 right-hand sides, 20 segments \\(18 right-hand sides per segment\\)" "wall time: "
   CSV_ROWS 21
   CSV "t=^0$" "u=^0$" "U=^500$" "P=^0\\.1$" "eta=^1$" "eps1=^0$" "fx=^0$" "dx=^0$" "gu=^0$" "gr=^0$" "h1=^0$" "E=^0$")
 nlhinf_cli_test("run -o writes the same bytes as stdout, and the same seed gives a byte-identical CSV"
@@ -168,7 +168,7 @@ nlhinf_cli_test("run: different seeds give different gusts (different CSVs)"
   RERUN run ${_gust} --set simulation.duration=0.1 --set gust.seed=2 COMPARE differ)
 nlhinf_cli_test("run with CVODE: the same scenario and seed give the same bytes (adams, restarted at every hold)"
   ARGS run ${_gust} --set simulation.duration=0.05 --set "simulation.method=\"adams\""
-  STDOUT "\n# integrator: adams \\(CVODE\\), rtol = 1e-08, atol = 1e-10" STDERR "5 holds"
+  STDOUT "\n# integrator: adams \\(CVODE\\), rtol = 1e-08, atol = 1e-10" STDERR "5 segments"
   RERUN run ${_gust} --set simulation.duration=0.05 --set "simulation.method=\"adams\"" COMPARE stdout)
 nlhinf_cli_test("run: integrator failure (simulation.max_steps = 10) is exit 5 naming the time reached, and writes no file"
   ARGS run ${_gust} --set simulation.max_steps=10 -o @WORK@/out.csv EXIT 5 STDOUT "^$"
@@ -191,7 +191,7 @@ nlhinf_cli_test("run f16_far_initial_conditions (Fig. 6): deterministic CVODE BD
   CSV_ROWS 51 CSV "u=^500$" "v=^-300$" "U=^1000$" "p=^0\\.5$" "dx=^0$" "gu=^$" "gr=^$" "E=^[0-9]" "h1=^[0-9]")
 nlhinf_cli_test("run f16_velocity_attitude: q(0) from initial.attitude_deg (3-2-1 quaternion above Eq. 34), attitude error reported"
   ARGS run ${_scenarios}/f16_velocity_attitude.toml --set simulation.duration=0.02
-  STDERR "attitude error = [0-9.e-]+ deg"
+  STDERR "attitude angle D = [0-9.e-]+ deg"
   CSV "eta=^0\\.9437" "eps1=^0\\.2685" "P=^0\\.2$" "E=^[0-9]")
 nlhinf_cli_test("run lynx_hover_velocity_only (Fig. 7): sigma(0) = 100 ft/s, omega(0) = 0.1 rad/s, u_omega = 0"
   ARGS run ${_scenarios}/lynx_hover_velocity_only.toml --set simulation.duration=0.05
@@ -206,17 +206,17 @@ nlhinf_cli_test("run f16_saturation (60 s): the 500 Hz controller limited to 200
   ARGS run ${_saturation} --set simulation.duration=60
   STDOUT "\n# controller: sampled-data controller at 500 Hz \\(zero-order hold\\), saturation [^\n]*\\[200, 200, 200\\] ft\\*lbf\n"
          "\n# integrator: rk4_hold, [0-9]+ substeps per segment \\(0\\.5 s holds cut at the 0\\.002 s samples\\)"
-  STDERR "30001 samples, [1-9][0-9]* saturated, 0 rejected" "final: \\|sigma\\| = [0-9.]+, \\|omega\\| = 0\\.[3-9][0-9]* rad/s"
+  STDERR "30001 samples, [1-9][0-9]* saturated, 0 rejected" "final: \\|sigma\\| = [0-9.]+ ft/s, \\|omega\\| = 0\\.[3-9][0-9]* rad/s"
   CSV "l=^-200$" "m=^200$" "n=^-200$" "p=^0\\.3$")
 nlhinf_cli_test("run f16_saturation without limits: the same 500 Hz controller recovers (|omega| below 1e-6 rad/s at 60 s)"
   ARGS run ${_saturation} --set simulation.duration=60 --set "controller.limits.moment=[1e12, 1e12, 1e12]" -o @WORK@/out.csv
-  STDERR "30001 samples, 0 saturated, 0 rejected" "final: \\|sigma\\| = [0-9.]+e-[0-9]+, \\|omega\\| = [0-9.]+e-(0[6-9]|[1-9][0-9]) rad/s"
+  STDERR "30001 samples, 0 saturated, 0 rejected" "final: \\|sigma\\| = [0-9.]+e-[0-9]+ ft/s, \\|omega\\| = [0-9.]+e-(0[6-9]|[1-9][0-9]) rad/s"
   FILES out.csv)
 nlhinf_cli_test("run f16_saturation's design and initial error with the continuous law: recovers (|omega| below 1e-6 rad/s at 60 s)"
   ARGS run ${_scenarios}/f16_velocity_body_rate.toml --set controller.rho_sigma=0.01 --set controller.rho_omega=0.01
        --set "controller.design=\"min_energy\"" --set controller.beta=-1e-5 --set "initial.velocity_error=[50, -20, 10]"
        --set "initial.rate_error=[0.3, -0.3, 0.3]" --set simulation.duration=60 -o @WORK@/out.csv
-  STDERR "final: \\|sigma\\| = [0-9.]+e-[0-9]+, \\|omega\\| = [0-9.]+e-(0[6-9]|[1-9][0-9]) rad/s"
+  STDERR "final: \\|sigma\\| = [0-9.]+e-[0-9]+ ft/s, \\|omega\\| = [0-9.]+e-(0[6-9]|[1-9][0-9]) rad/s"
   STDERR_NOT "controller: sampled" FILES out.csv)
 
 nlhinf_cli_test("run lynx_hover_gauss_markov: the Gauss-Markov outputs are the disturbance, gust velocity columns empty"
@@ -228,9 +228,9 @@ nlhinf_cli_test("run of an open_loop scenario: u = 0, no Lyapunov function (E em
   ARGS run ${_bad}/open_loop_design.toml --set simulation.duration=0.01 --set simulation.output_step=0.005
   STDOUT "\n# mode: open_loop \\(u = 0\\)" STDERR_NOT "open loop \\(u = 0"
   CSV_ROWS 3 CSV "fx=^0$" "E=^$")
-nlhinf_cli_test("run: initial.attitude_deg in a mode without attitude state is a warning, not an error"
+nlhinf_cli_test("run: initial.attitude_deg sets q(0) in every mode, also where the law does not read it (mode 1)"
   ARGS run ${_scenarios}/f16_far_initial_conditions.toml --set simulation.duration=0.01 --set "initial.attitude_deg=[1, 2, 3]"
-  STDERR "^warning: initial.attitude_deg is ignored: mode velocity_body_rate has no attitude state\n" CSV "eta=^1$")
+  STDERR_NOT "warning" CSV "eta=^0\\.99947" "eps1=^0\\.00826" "eps3=^0\\.02601")
 
 # ---- linearize -------------------------------------------------------------------------------
 nlhinf_cli_test("linearize prints the header and 108 rows: A, B1, B2 of Eq. (15), 36 entries each"

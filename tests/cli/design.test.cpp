@@ -170,7 +170,7 @@ TEST_CASE(
   }
 }
 
-TEST_CASE("design CSV: the CONTRACT.md columns, in order, and one row") {
+TEST_CASE("design CSV: the docs/cli.md columns, in order, and one row") {
   const CsvTable t = design_table(design_of("f16_velocity_body_rate.toml"));
   CHECK(t.str().substr(0, t.str().find('\n')) ==
         "mode,design,gamma,rho_sigma,rho_omega,rho_eta,rho_u,c_sigma_bar,c_omega_bar,c_omega_eps_bar,c_eta_bar,"

@@ -1,4 +1,4 @@
-// Numbers and CSV as CONTRACT.md fixes them: shortest round-trip numbers, RFC 4180 fields,
+// Numbers and CSV as docs/cli.md fixes them: shortest round-trip numbers, RFC 4180 fields,
 // metadata lines before the header.
 #include <catch2/catch.hpp>
 

@@ -1,4 +1,4 @@
-// Interrupted output (CONTRACT.md: "a failed or interrupted run leaves no partial file at the
+// Interrupted output (docs/cli.md: "a failed or interrupted run leaves no partial file at the
 // destination"). write_output's temporary file must go away on a write error, on an exception, and
 // on SIGINT/SIGTERM — also when the signal arrives in the middle of the write — and the process
 // must still die of the signal. Signals end processes, so each case runs in a forked child (the

@@ -1,4 +1,4 @@
-// Atomic output (CONTRACT.md): a file is written to a temporary in its folder and renamed; a
+// Atomic output (docs/cli.md): a file is written to a temporary in its folder and renamed; a
 // failure leaves the destination untouched and no temporary behind.
 #include <catch2/catch.hpp>
 

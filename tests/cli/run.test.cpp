@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <nlhinf/core/constants.hpp>
+
 #include "cli/commands/run.hpp"
 #include "cli/errors.hpp"
 #include "cli/scenario.hpp"
@@ -49,8 +51,8 @@ std::vector<std::vector<std::string>> data_rows(const std::string& csv, std::str
 
 }  // namespace
 
-TEST_CASE("run: the CSV has the 37 columns of CONTRACT.md, one row per output time, numbers that read back") {
-  const RunResult r = compute_run(gust_scenario());
+TEST_CASE("run: the CSV has the 37 columns of docs/csv-format.md, one row per output time, numbers that read back") {
+  const RunResult r = compute_run(gust_scenario(), {});
   std::string header;
   const auto rows = data_rows(r.csv, &header);
   CHECK(header ==
@@ -69,36 +71,59 @@ TEST_CASE("run: the CSV has the 37 columns of CONTRACT.md, one row per output ti
   CHECK(r.metrics.l2_gain < 2);  // certified gains: the L2 gain is below gamma (Theorem 1)
   REQUIRE(r.open_loop);
   CHECK(r.open_loop->l2_gain > 2 * r.metrics.l2_gain);  // the controller attenuates (Figs. 4, 5)
-  CHECK(r.statistics.holds == 50);
+  CHECK(r.statistics.segments == 50);
   CHECK(r.statistics.rhs_evaluations == 50 * 2 * 9);  // the default: 2 exponential_rk4_gust steps of 4 + 5 per hold
 }
 
 TEST_CASE("run: the same scenario and seed give the same CSV bytes, and the wall time is not in the CSV") {
   const Scenario s = gust_scenario();
-  const RunResult a = compute_run(s), b = compute_run(s);
+  const RunResult a = compute_run(s, {}), b = compute_run(s, {});
   CHECK(a.csv == b.csv);
   CHECK(a.csv.find("wall") == std::string::npos);
-  const RunResult c = compute_run(gust_scenario({{"gust.seed", "2"}}));
+  const RunResult c = compute_run(gust_scenario({{"gust.seed", "2"}}), {});
   CHECK(c.csv != a.csv);
 }
 
 TEST_CASE(
     "run: defaults are exponential_rk4_gust with a gust (its twin rk4_hold) and CVODE Adams without, output_step "
     "0.01 s, seed 1") {
-  const RunResult gust = compute_run(gust_scenario());
-  CHECK(gust.integrator.rfind("exponential_rk4_gust, 2 steps per 0.01 s hold", 0) == 0);
-  CHECK(gust.twin_integrator.rfind("rk4_hold, 4 substeps per 0.01 s hold", 0) == 0);
+  const RunResult gust = compute_run(gust_scenario(), {});
+  CHECK(gust.integrator.method == nlhinf::sim::Method::exponential_rk4_gust);
+  CHECK(gust.integrator.reason == IntegratorReason::gust_default);
+  CHECK(gust.integrator.substeps == 2);
+  CHECK(gust.integrator.segment == 0.01);
+  REQUIRE(gust.twin_integrator);
+  CHECK(gust.twin_integrator->method == nlhinf::sim::Method::rk4_hold);
+  CHECK(gust.twin_integrator->reason == IntegratorReason::twin);
+  CHECK(gust.twin_integrator->substeps == 4);
+  CHECK(gust.twin_integrator->substeps_chosen);
   // Where exponential_rk4_gust does not apply, rk4_hold with its stiffness-chosen substeps: a
   // sampled-data controller, and a start away from the trim (its accuracy falls with the distance).
-  const RunResult sampled = compute_run(gust_scenario({{"controller.sample_rate", "1000"}}));
-  CHECK(sampled.integrator.rfind("rk4_hold, ", 0) == 0);
-  const RunResult away = compute_run(gust_scenario({{"initial.rate_error", "[0.001, 0.0, 0.0]"}}));
-  CHECK(away.integrator.rfind("rk4_hold, 18 substeps", 0) == 0);
-  const RunResult given = compute_run(gust_scenario({{"simulation.method", "\"exponential_rk4_gust\""}}));
-  CHECK(given.twin_integrator.rfind("exponential_rk4_gust, 2 steps", 0) == 0);  // asked for: the twin too
-  CHECK(gust.disturbance.find("seed 1") != std::string::npos);
-  const RunResult calm = compute_run(gust_scenario({{"gust.model", "\"none\""}}));
-  CHECK(calm.integrator.rfind("adams (CVODE), rtol = 1e-08, atol = 1e-10", 0) == 0);
+  const RunResult sampled = compute_run(gust_scenario({{"controller.sample_rate", "1000"}}), {});
+  CHECK(sampled.integrator.method == nlhinf::sim::Method::rk4_hold);
+  CHECK(sampled.integrator.reason == IntegratorReason::sampled);
+  const RunResult away = compute_run(gust_scenario({{"initial.rate_error", "[0.001, 0.0, 0.0]"}}), {});
+  CHECK(away.integrator.method == nlhinf::sim::Method::rk4_hold);
+  CHECK(away.integrator.reason == IntegratorReason::away_from_trim);
+  CHECK(away.integrator.substeps == 18);
+  // The attitude alone does not feed back in mode 1: a start at the trim with another attitude
+  // is still at the trim for the exponential methods.
+  const RunResult turned = compute_run(gust_scenario({{"initial.attitude_deg", "[10.0, 0.0, 0.0]"}}), {});
+  CHECK(turned.integrator.method == nlhinf::sim::Method::exponential_rk4_gust);
+  const RunResult given = compute_run(gust_scenario({{"simulation.method", "\"exponential_rk4_gust\""}}), {});
+  REQUIRE(given.twin_integrator);
+  CHECK(given.twin_integrator->method == nlhinf::sim::Method::exponential_rk4_gust);  // asked for: the twin too
+  CHECK(given.twin_integrator->reason == IntegratorReason::given);
+  CHECK(gust.disturbance.model == GustModel::dryden);
+  CHECK(gust.disturbance.seed == 1);
+  CHECK(gust.disturbance.sample_time == 0.01);
+  CHECK(gust.disturbance.intensity_from_eq55);
+  CHECK(gust.output_step == 0.01);
+  const RunResult calm = compute_run(gust_scenario({{"gust.model", "\"none\""}}), {});
+  CHECK(calm.integrator.method == nlhinf::sim::Method::adams);
+  CHECK(calm.integrator.reason == IntegratorReason::non_stiff);
+  CHECK(calm.integrator.cvode.rtol == 1e-8);
+  CHECK(calm.integrator.cvode.atol == 1e-10);
   CHECK(std::isnan(calm.metrics.l2_gain));  // no disturbance: no L2 gain
   CHECK_FALSE(calm.open_loop);
   const auto rows = data_rows(calm.csv);
@@ -106,9 +131,56 @@ TEST_CASE(
   CHECK(rows[3][29].empty());  // gu: no gust velocities without a gust
 }
 
+TEST_CASE(
+    "run: without a gust the default integrator follows the loop's stiffness: BDF for the certified 1.5 kg "
+    "multirotor hover (rho*T > 1000), Adams for the paper's printed F-16 gains") {
+  const RunResult stiff = compute_run(load_scenario(kScenarios + "multirotor_hover.toml"), {});
+  CHECK(stiff.integrator.method == nlhinf::sim::Method::bdf);
+  CHECK(stiff.integrator.reason == IntegratorReason::stiff);
+  CHECK(stiff.integrator.spectral_radius * stiff.duration > 1000);
+  // BDF takes steps set by accuracy: a few hundred (Adams, stability-limited, takes ~5e5).
+  CHECK(stiff.statistics.steps < 2000);
+  const RunResult adams =
+      compute_run(load_scenario(kScenarios + "multirotor_hover.toml", {{"simulation.method", "\"adams\""}, {"simulation.duration", "0.5"}}), {});
+  CHECK(adams.statistics.steps > stiff.statistics.steps);  // 0.5 s already costs Adams more steps than BDF's 10 s
+  const RunResult printed =
+      compute_run(load_scenario(kScenarios + "f16_velocity_body_rate.toml", {{"simulation.duration", "5.0"}}), {});
+  CHECK(printed.integrator.method == nlhinf::sim::Method::adams);
+  CHECK(printed.integrator.spectral_radius * printed.duration <= 1000);
+}
+
+TEST_CASE("run: the CSV states its unit system, and the summary gives units") {
+  const RunResult r = compute_run(gust_scenario(), {});
+  CHECK_THAT(r.csv, Catch::Contains("# units: imperial (slug, ft, s, lbf, angles in rad)\n"));
+  const std::string summary = run_summary(r);
+  CHECK_THAT(summary, Catch::Contains("sqrt(ft*lbf)"));
+  CHECK_THAT(summary, Catch::Contains("ft/s"));
+  const RunResult si = compute_run(load_scenario(kScenarios + "multirotor_hover.toml", {{"simulation.duration", "0.1"}}), {});
+  CHECK_THAT(si.csv, Catch::Contains("# units: si (kg, m, s, N, angles in rad)\n"));
+  CHECK_THAT(run_summary(si), Catch::Contains("sqrt(N*m)"));
+}
+
+TEST_CASE("run: the open loop integrates the attitude: the spinning F-16 trim turns the body, from initial.attitude_deg") {
+  const Scenario s = load_scenario(std::string(NLHINF_SOURCE_DIR) + "/tests/golden/scenarios/f16_open_loop.toml",
+                                   {{"initial.attitude_deg", "[0.0, 0.0, 30.0]"}, {"simulation.duration", "2.0"}});
+  const RunResult r = compute_run(s, {});
+  const auto rows = data_rows(r.csv);
+  REQUIRE(rows.size() > 2);
+  // q(0) = the 3-2-1 quaternion of a 30° yaw: η = cos 15°, ε3 = sin 15°.
+  CHECK(std::strtod(rows[0][13].c_str(), nullptr) == Approx(std::cos(15 * nlhinf::Constantsd::pi() / 180)).epsilon(1e-15));
+  CHECK(std::strtod(rows[0][16].c_str(), nullptr) == Approx(std::sin(15 * nlhinf::Constantsd::pi() / 180)).epsilon(1e-15));
+  // The trim spins at |Ω0| = 0.173 rad/s: after 2 s the attitude has moved, and stays a unit quaternion.
+  const auto& last = rows.back();
+  const double eta = std::strtod(last[13].c_str(), nullptr), e1 = std::strtod(last[14].c_str(), nullptr),
+               e2 = std::strtod(last[15].c_str(), nullptr), e3 = std::strtod(last[16].c_str(), nullptr);
+  CHECK(std::abs(eta - std::cos(15 * nlhinf::Constantsd::pi() / 180)) > 1e-3);
+  CHECK(std::sqrt(eta * eta + e1 * e1 + e2 * e2 + e3 * e3) == Approx(1).margin(1e-9));
+  CHECK(r.metrics.final_attitude_deg > 0);
+}
+
 TEST_CASE("run: a failing integrator is Error(numerical_failure) naming the time reached") {
   try {
-    (void)compute_run(gust_scenario({{"simulation.max_steps", "10"}}));
+    (void)compute_run(gust_scenario({{"simulation.max_steps", "10"}}), {});
     FAIL("no error");
   } catch (const Error& e) {
     CHECK(e.code() == ExitCode::numerical_failure);

@@ -60,7 +60,7 @@ TEST_CASE("scenario: the shipped F-16 vehicle file gives the paper's ||I_M|| = 6
   CHECK(s.vehicle.span == 30.0);
   CHECK(s.trim.reference_speed == 500.0);  // defaults to U0
   CHECK_FALSE(s.trim.reference_speed_given);
-  CHECK(s.controller.mode == Mode::velocity_body_rate);
+  CHECK(s.controller.mode == nlhinf::ModeId::of<nlhinf::VelocityBodyRateMode>());
   CHECK(s.controller.weights.gamma == 2.0);
   CHECK(s.controller.weights.rho_eta == 1.0);
   CHECK(*s.controller.c_sigma == 0.0356);
@@ -191,16 +191,16 @@ velocity = [1, 0, 0]
 mode = "open_loop"
 )",
                                         kScenarios + "test.toml");
-  CHECK(s.controller.mode == Mode::open_loop);
+  CHECK(s.controller.mode == nlhinf::ModeId::of<nlhinf::OpenLoopMode>());
 }
 
-TEST_CASE("scenario: the CONTRACT.md example scenario is valid and reads every section") {
+TEST_CASE("scenario: the docs/cli.md example scenario is valid and reads every section") {
   const Scenario s = load_scenario(std::string(NLHINF_CLI_TEST_DIR) + "/data/contract_example.toml");
   CHECK(s.initial.attitude_deg(0) == 30.0);
   CHECK(s.gust.model == GustModel::none);
   CHECK(*s.gust.scale_length == 1750.0);
   CHECK(*s.gust.seed == 1);
-  CHECK(s.simulation.method == IntegrationMethod::adams);
+  CHECK(s.simulation.method == nlhinf::sim::Method::adams);
   CHECK(*s.simulation.rtol == 1e-8);
   REQUIRE(s.sweep);
   CHECK(s.sweep->parameter == "gust.scale_length");

@@ -1,6 +1,6 @@
 // `nlhinf linearize` end to end: the real binary's CSV of A, B1, B2 (Eq. 15) against central
-// differences of the nonlinear perturbation model Eq. (14) (perturbation_dynamics in
-// core/rigid_body.hpp), evaluated here from the vehicle and trim numbers of each scenario.
+// differences of the nonlinear perturbation model Eq. (14), written out here as the paper prints it
+// and evaluated from the vehicle and trim numbers of each scenario.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -79,7 +79,7 @@ struct Entry {
   int row, col;
 };
 
-/// The CSV of CONTRACT.md ("matrix,row,col,value"): leading # metadata, the header, then exactly
+/// The CSV of docs/cli.md ("matrix,row,col,value"): leading # metadata, the header, then exactly
 /// one row per entry of the three 6x6 matrices, each value a finite number in full.
 std::array<M6, 3> parse_linearize_csv(const std::vector<std::string>& lines) {
   std::size_t i = 0;
@@ -125,7 +125,7 @@ M3 abs_cross_matrix(const V3& k) { return cross_product_matrix(k).cwiseAbs(); }
 
 /// Eq. (14) with every quantity replaced by its absolute value and every difference by a sum:
 /// the standard bound |fl(f) - f| <= gamma_n f_abs for sums of products (Higham, Accuracy and
-/// Stability, Sec. 3.1). Mirrors perturbation_dynamics term by term.
+/// Stability, Sec. 3.1). Mirrors Eq. (14) as the test writes it, term by term.
 V6 f_abs(const M3& im, const M3& im_inv, double mass, const V3& v0, const V3& w0, const V6& x, const V6& load) {
   const M3 aim = im.cwiseAbs(), aiv = im_inv.cwiseAbs();
   const V3 s = x.head<3>().cwiseAbs(), w = x.tail<3>().cwiseAbs();
@@ -149,14 +149,20 @@ void check_against_central_differences(const Case& c) {
   const auto body = MassPropertiesd::create(c.mass, im);
   REQUIRE(body.ok());
   const Trim<double> trim{c.velocity, c.body_rate};
-  const M3& im_inv = body.value.inertia_inverse();
+  const M3& im_inv = body.value().inertia_inverse();
   // f(x, d, u) = [dsigma/dt; domega/dt] of Eq. (14), with u + d the force and moment.
   const auto f = [&](const V6& x, const V6& d, const V6& u) {
     const V6 load = u + d;
-    const auto r = perturbation_dynamics(body.value, trim, V3(x.head<3>()), V3(x.tail<3>()), V3(load.head<3>()),
-                                         V3(load.tail<3>()));
+    // Eq. (14) as printed, written out here (not the library's regrouped form, whose rounding near
+    // the trim is an absolute eps |Omega0|^2 |I_M| that f_abs's model of these five products does
+    // not cover): the reference is independent of the code under test.
+    const V3 s = x.head<3>(), w = x.tail<3>();
+    const V3& v0 = trim.velocity;
+    const V3& w0 = trim.body_rate;
     V6 out;
-    out << r.velocity, r.body_rate;
+    out.head<3>() = -w.cross(s) - w0.cross(s) - w.cross(v0) + V3(load.head<3>()) / c.mass;  // Eq. (14a)
+    out.tail<3>() =
+        im_inv * (V3(load.tail<3>()) - w.cross(V3(im * w)) - w.cross(V3(im * w0)) - w0.cross(V3(im * w)));  // Eq. (14b)
     return out;
   };
 

@@ -80,7 +80,7 @@ TEST_CASE(
                                                {"gust.scale_length", "500.0"},
                                                {"gust.seed", "2"},
                                                {"controller.design", "\"bounds\""}});
-  const RunResult run = compute_run(s);
+  const RunResult run = compute_run(s, {});
   REQUIRE(row[column(r.table, "rms_h1")] == format_number(run.metrics.rms_h1));
   REQUIRE(row[column(r.table, "rms_h1_bar")] == format_number(run.metrics.rms_h1_bar));
   REQUIRE(row[column(r.table, "l2_gain")] == format_number(run.metrics.l2_gain));

@@ -1,4 +1,4 @@
-# Runs one sweep with --jobs 1, --jobs 2 and as three shards, and checks (CONTRACT.md, issue 5):
+# Runs one sweep with --jobs 1, --jobs 2 and as three shards, and checks (docs/cli.md):
 # the bytes do not depend on --jobs; `cat` of the shards in order is the whole sweep; the CSV has
 # the contract's header, one row per point in value-major order and a status on every row.
 # Inputs: NLHINF (the tool), SCENARIO, WORK (an empty folder), POINTS (expected rows).

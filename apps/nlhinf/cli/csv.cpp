@@ -48,10 +48,17 @@ std::string csv_field(std::string_view text) {
   return out + '"';
 }
 
-void add_standard_metadata(CsvTable& table, std::string_view scenario_path, const std::vector<std::string>& overrides) {
+std::string units_text(UnitSystem units) {
+  const UnitSymbols u = symbols(units);
+  return std::string(u.system) + " (" + u.mass + ", " + u.length + ", s, " + u.force + ", angles in rad)";
+}
+
+void add_standard_metadata(CsvTable& table, std::string_view scenario_path, const std::vector<std::string>& overrides,
+                           UnitSystem units) {
   table.add_comment("nlhinf " NLHINF_VERSION_STRING);
   table.add_comment("scenario: " + std::string(scenario_path));
   for (const std::string& o : overrides) table.add_comment("set: " + o);
+  table.add_comment("units: " + units_text(units));
 }
 
 }  // namespace nlhinf::cli

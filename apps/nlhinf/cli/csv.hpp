@@ -1,12 +1,14 @@
 #pragma once
 /// @file
-/// The CSV files of CONTRACT.md: optional leading `#` metadata lines, one header row, data rows;
+/// The CSV files of the tool (docs/cli.md): optional leading `#` metadata lines, one header row, data rows;
 /// comma-separated, `\n` line ends, numbers in shortest round-trip form, empty field = not
 /// applicable. Fields that hold a comma, a quote or a line break are quoted as in RFC 4180.
 
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include <nlhinf/core/units.hpp>
 
 namespace nlhinf::cli {
 
@@ -37,8 +39,12 @@ class CsvTable {
 /// One field, quoted when it holds `,`, `"`, CR or LF (quotes doubled); otherwise unchanged.
 [[nodiscard]] std::string csv_field(std::string_view text);
 
-/// The standard metadata lines of every nlhinf CSV: `# nlhinf X.Y.Z`, `# scenario: PATH`, and
-/// `# set: KEY=VALUE` for each command-line override, in order.
-void add_standard_metadata(CsvTable& table, std::string_view scenario_path, const std::vector<std::string>& overrides);
+/// "imperial (slug, ft, s, lbf, angles in rad)": the unit system of every dimensional column.
+[[nodiscard]] std::string units_text(UnitSystem units);
+
+/// The standard metadata lines of every nlhinf CSV: `# nlhinf X.Y.Z`, `# scenario: PATH`,
+/// `# set: KEY=VALUE` for each command-line override, in order, and `# units: …`.
+void add_standard_metadata(CsvTable& table, std::string_view scenario_path, const std::vector<std::string>& overrides,
+                           UnitSystem units);
 
 }  // namespace nlhinf::cli

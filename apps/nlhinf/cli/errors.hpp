@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Errors of the command-line tool and the exit codes of CONTRACT.md. Only the tool throws; the
+/// Errors of the command-line tool and the exit codes of docs/cli.md. Only the tool throws; the
 /// real-time core reports a Status. `main` catches every Error and prints its lines on stderr.
 
 #include <cstddef>
@@ -10,7 +10,7 @@
 
 namespace nlhinf::cli {
 
-/// Exit statuses of `nlhinf` (CONTRACT.md, "Exit codes").
+/// Exit statuses of `nlhinf` (docs/cli.md, "Exit codes").
 enum class ExitCode : int {
   ok = 0,
   failure = 1,            ///< anything else (including "not available in this version yet")

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Numbers as the CSV files print them (CONTRACT.md): the shortest text that reads back to the
+/// Numbers as the CSV files print them (docs/cli.md): the shortest text that reads back to the
 /// same double, from std::to_chars — `0.1`, not `0.10000000000000001`.
 
 #include <cstdint>

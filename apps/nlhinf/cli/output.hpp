@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Where a command's CSV goes (CONTRACT.md): standard output, or a file written atomically.
+/// Where a command's CSV goes (docs/cli.md): standard output, or a file written atomically.
 
 #include <string>
 #include <string_view>

@@ -23,69 +23,16 @@
 
 #include <toml++/toml.h>
 
+#include <nlhinf/control/modes.hpp>
+#include <nlhinf/gust/dryden.hpp>
+#include <nlhinf/gust/gauss_markov.hpp>
+
 #include "cli/number_format.hpp"
 #include "cli/scenario_schema.hpp"
+#include "cli/settings.hpp"
 
 namespace nlhinf::cli {
 namespace fs = std::filesystem;
-
-// ---- names ---------------------------------------------------------------------------------
-
-std::string_view name_of(Units u) noexcept { return u == Units::si ? "si" : "imperial"; }
-
-std::string_view name_of(Mode m) noexcept {
-  switch (m) {
-    case Mode::velocity_body_rate: return "velocity_body_rate";
-    case Mode::velocity_attitude: return "velocity_attitude";
-    case Mode::hover: return "hover";
-    case Mode::hover_velocity_only: return "hover_velocity_only";
-    case Mode::open_loop: return "open_loop";
-  }
-  return "?";
-}
-
-std::string_view name_of(DesignMethod d) noexcept {
-  switch (d) {
-    case DesignMethod::given: return "given";
-    case DesignMethod::bounds: return "bounds";
-    case DesignMethod::min_energy: return "min_energy";
-    case DesignMethod::max_convergence: return "max_convergence";
-  }
-  return "?";
-}
-
-std::string_view name_of(GainUnits g) noexcept { return g == GainUnits::physical ? "physical" : "normalized"; }
-
-std::string_view name_of(GustModel g) noexcept {
-  switch (g) {
-    case GustModel::none: return "none";
-    case GustModel::dryden: return "dryden";
-    case GustModel::gauss_markov: return "gauss_markov";
-  }
-  return "?";
-}
-
-std::string_view name_of(IntegrationMethod m) noexcept {
-  switch (m) {
-    case IntegrationMethod::adams: return "adams";
-    case IntegrationMethod::bdf: return "bdf";
-    case IntegrationMethod::rk4_hold: return "rk4_hold";
-    case IntegrationMethod::exponential_rk4: return "exponential_rk4";
-    case IntegrationMethod::exponential_rk4_gust: return "exponential_rk4_gust";
-  }
-  return "?";
-}
-
-GainUse gains_used_by(Mode m) noexcept {
-  switch (m) {
-    case Mode::velocity_body_rate: return {true, true, false};    // Eq. (31)
-    case Mode::velocity_attitude: return {true, true, true};      // Eq. (45)
-    case Mode::hover: return {true, true, true};                  // Eqs. (48), (52)
-    case Mode::hover_velocity_only: return {true, false, false};  // Eq. (52)
-    case Mode::open_loop: return {false, false, false};
-  }
-  return {};
-}
 
 Location Scenario::where(std::string_view key) const {
   const auto it = locations.find(key);
@@ -103,7 +50,7 @@ Override parse_override(std::string_view text) {
   if (eq == std::string_view::npos || trim(text.substr(0, eq)).empty())
     throw Error(ExitCode::usage,
                 "--set expects KEY=VALUE, e.g. --set controller.gamma=2.5 (got '" + std::string(text) + "')");
-  return Override{std::string(trim(text.substr(0, eq))), std::string(trim(text.substr(eq + 1)))};
+  return Override(std::string(trim(text.substr(0, eq))), std::string(trim(text.substr(eq + 1))));
 }
 
 namespace {
@@ -270,7 +217,11 @@ std::string read_integer(const toml::node& n, const KeySpec& spec, std::int64_t&
 
 std::string read_string(const toml::node& n, const KeySpec& spec, std::string& out) {
   const auto* s = n.as_string();
-  if (s == nullptr || !is_choice(spec, s->get())) return mismatch(spec, n);
+  if (s == nullptr) return mismatch(spec, n);
+  if (!is_choice(spec, s->get())) {
+    const std::string hint = choice_hint(spec, s->get());
+    return mismatch(spec, n) + (hint.empty() ? "" : "; " + hint);
+  }
   out = s->get();
   return {};
 }
@@ -466,15 +417,16 @@ class Reader {
     return true;
   }
 
-  /// The index of the key's string among its spec's choices (the enumerator order).
+  /// The value of the key's string (cli/choices.hpp); empty when absent or not a choice (reported).
   template <class Enum>
   std::optional<Enum> choice(std::string_view key) {
     const std::optional<std::string> s = string(key);
     if (!s) return std::nullopt;
-    const KeySpec& spec = *find_key(key);
-    const auto it = std::find(spec.choices.begin(), spec.choices.end(), *s);
-    return static_cast<Enum>(it - spec.choices.begin());
+    return choice_named<Enum>(*s);
   }
+  /// Whether the key is given but its value was refused (already reported): what depends on it is
+  /// then not checked, so one wrong value gives one message.
+  [[nodiscard]] bool refused(std::string_view key) const { return node(key) != nullptr && refused_.count(key) != 0; }
 
   /// Each element of an array key, checked by `check(element, index)`; empty when absent or bad.
   template <class F>
@@ -510,11 +462,13 @@ class Reader {
     const std::string message = reader(*n, *find_key(key), value);
     if (!message.empty()) {
       problem(key, message);
+      refused_.insert(std::string(key));
       return std::nullopt;
     }
     return value;
   }
 
+  std::set<std::string, std::less<>> refused_;
   const Layer& merged_;
   Location root_;
   Diagnostics& diagnostics_;
@@ -534,7 +488,7 @@ void validate_top(Reader& r, Scenario& s) {
   } else if (const auto v = r.integer("schema")) {
     if (*v != 1) r.problem("schema", "unsupported schema version (expected 1, got " + std::to_string(*v) + ")");
   }
-  if (const auto u = r.choice<Units>("units")) s.units = *u;
+  if (const auto u = r.choice<UnitSystem>("units")) s.units = *u;
 }
 
 /// Where to report a problem with I_M: the last layer that changed it (a --set override of a
@@ -591,25 +545,24 @@ void validate_vehicle(Reader& r, Scenario& s) {
   if (!all(mass, xx, yy, zz, xy, xz, yz)) return;
 
   v.mass = *mass;
-  v.inertia = InertiaComponents<double>{*xx, *yy, *zz, *xy, *xz, *yz};
+  v.inertia = InertiaComponentsd{*xx, *yy, *zz, *xy, *xz, *yz};
   const auto body = MassPropertiesd::create(v.mass, v.inertia);  // ERRATA 9: products with a minus sign
-  if (!body.ok()) {
-    if (body.status == Status::non_positive_mass) {
-      r.problem("vehicle.mass", describe(body.status));
-      return;
-    }
-    const Vector3<double> values = detail::symmetric_eigenvalues(inertia_matrix(v.inertia));
-    const std::string matrix =
-        " (I_M = [[xx, -xy, -xz], [-xy, yy, -yz], [-xz, -yz, zz]] has eigenvalues " + format_vector(values);
-    // MassProperties also refuses a positive but numerically singular I_M (I_M^-1 is then noise).
-    const bool positive = values(0) > 0;
-    r.problem_at(inertia_location(r), "vehicle.inertia",
-                 positive ? "inertia matrix is too ill-conditioned" + matrix +
-                                "; the smallest must exceed 16 epsilon = 3.6e-15 times the largest)"
-                          : std::string(describe(body.status)) + matrix + "; all must be > 0)");
+  if (body.ok()) {
+    v.body = body.value();
     return;
   }
-  v.body = body.value;
+  const Vector3<double> values = detail::symmetric_eigenvalues(inertia_matrix(v.inertia));
+  const std::string matrix =
+      " (I_M = [[xx, -xy, -xz], [-xy, yy, -yz], [-xz, -yz, zz]] has eigenvalues " + format_vector(values);
+  if (body.status() == Status::inertia_ill_conditioned) {
+    r.problem_at(inertia_location(r), "vehicle.inertia",
+                 std::string(describe(body.status())) + matrix + "; the smallest must exceed " +
+                     format_number(MassPropertiesd::conditioning_limit() / std::numeric_limits<double>::epsilon()) +
+                     " epsilon = " + format_number(MassPropertiesd::conditioning_limit()) + " times the largest)");
+  } else {
+    r.problem_at(inertia_location(r), "vehicle.inertia",
+                 std::string(describe(body.status())) + matrix + "; all must be > 0)");
+  }
 }
 
 void validate_trim(Reader& r, Scenario& s, bool& trim_ok) {
@@ -635,16 +588,38 @@ void validate_trim(Reader& r, Scenario& s, bool& trim_ok) {
   if (reference) {
     s.trim.reference_speed = *reference;
     s.trim.reference_speed_given = true;
-  } else if (u0 > 0) {
+  } else if (validate_speed(u0) == Status::ok) {
     s.trim.reference_speed = u0;
   } else {
     r.problem("trim.reference_speed",
-              "required when U0 = trim.velocity[0] <= 0 (expected a number > 0, the speed that normalizes "
-              "the problem (Sec. VII.B), e.g. the rotor tip speed in hover; got U0 = " +
+              "required when U0 = trim.velocity[0] is not a speed > 0 (expected a number > 0, the speed that "
+              "normalizes the problem (Sec. VII.B), e.g. the rotor tip speed in hover; got U0 = " +
                   format_number(u0) + ")");
     return;
   }
   trim_ok = true;
+}
+
+/// The trim rule of the mode (Sec. III: validate(trim, ModeProperties::trim)), reported at the part
+/// of the trim it refuses.
+void check_mode_trim(Reader& r, const Scenario& s) {
+  const Trim<double>& t = s.trim.trim;
+  const char* mode = s.controller.mode.name();
+  const TrimRequirement requirement = visit_mode(s.controller.mode, [](auto tag) {
+    return ModeProperties<typename decltype(tag)::template type<double>>::trim;
+  });
+  if (validate(t, requirement) == Status::ok) return;
+  const Trim<double> velocity_only{t.velocity, Vector3<double>::Zero()};
+  const Trim<double> rate_only{Vector3<double>::Zero(), t.body_rate};
+  const auto report = [&](const char* key, const char* symbol, const Trim<double>& part, const Vector3<double>& got) {
+    const Status st = validate(part, requirement);
+    if (st == Status::ok) return;
+    const char* section = requirement == TrimRequirement::hover ? "III.C" : "III.B";
+    r.problem(key, "controller.mode = \"" + std::string(mode) + "\" needs " + key + " = [0, 0, 0] (" + symbol +
+                       " = 0, Sec. " + section + ") (got " + format_vector(got) + "): " + describe(st));
+  };
+  report("trim.velocity", "Sigma0", velocity_only, t.velocity);
+  report("trim.body_rate", "Omega0", rate_only, t.body_rate);
 }
 
 void validate_controller(Reader& r, Scenario& s, bool trim_ok) {
@@ -653,13 +628,14 @@ void validate_controller(Reader& r, Scenario& s, bool trim_ok) {
     return;
   }
   ControllerSpec& c = s.controller;
-  std::optional<Mode> mode;
+  std::optional<ModeId> mode;
   if (!r.present("controller.mode")) {
     r.missing("controller.mode", "");
   } else {
-    mode = r.choice<Mode>("controller.mode");
+    mode = r.choice<ModeId>("controller.mode");
   }
-  if (const auto d = r.choice<DesignMethod>("controller.design")) c.design = *d;
+  const std::optional<DesignMethod> design = r.choice<DesignMethod>("controller.design");
+  if (design) c.design = *design;
   if (const auto g = r.choice<GainUnits>("controller.gains")) c.gains = *g;
   c.c_sigma = r.number("controller.c_sigma");
   c.c_omega = r.number("controller.c_omega");
@@ -668,35 +644,36 @@ void validate_controller(Reader& r, Scenario& s, bool trim_ok) {
   c.beta = r.number("controller.beta");
   c.energy = r.number("controller.energy");
   c.sample_rate = r.number("controller.sample_rate");
-  c.force_limit_given = r.vector3("controller.limits.force", c.force_limit);
-  c.moment_limit_given = r.vector3("controller.limits.moment", c.moment_limit);
+  c.force_limit_given = r.vector3("controller.limits.force", c.limits.force);
+  c.moment_limit_given = r.vector3("controller.limits.moment", c.limits.moment);
+
+  if (!mode) return;
+  c.mode = *mode;
+  const std::string mode_name = mode->name();
+  const GainSet used = mode_info(*mode).gains;
+  const bool has_gains = used.count() > 0;
 
   // Weights: γ and ρu have no sensible default (they define the problem); ρσ, ρω, ρη default to 1.
-  const bool designs = mode && *mode != Mode::open_loop;
   const auto weight = [&](const char* key, bool required, double fallback) -> std::optional<double> {
     if (!r.present(key)) {
-      if (required) r.missing(key, "a number > 0; mode " + std::string(name_of(*mode)) + " needs it");
+      if (required) r.missing(key, "a number > 0; mode " + mode_name + " needs it");
       return required ? std::nullopt : std::optional<double>(fallback);
     }
     return r.number(key);
   };
-  const auto gamma = weight("controller.gamma", designs, c.weights.gamma);
+  const auto gamma = weight("controller.gamma", has_gains, c.weights.gamma);
   const auto rho_sigma = weight("controller.rho_sigma", false, 1.0);
   const auto rho_omega = weight("controller.rho_omega", false, 1.0);
   const auto rho_eta = weight("controller.rho_eta", false, 1.0);
-  const auto rho_u = weight("controller.rho_u", designs, c.weights.rho_u);
+  const auto rho_u = weight("controller.rho_u", has_gains, c.weights.rho_u);
   const bool weights_ok = all(gamma, rho_sigma, rho_omega, rho_eta, rho_u);
   if (weights_ok) c.weights = DesignWeightsd{*gamma, *rho_sigma, *rho_omega, *rho_eta, *rho_u};
 
-  if (!mode) return;
-  c.mode = *mode;
-  const std::string mode_name(name_of(*mode));
-
-  // The sampled-data controller (docs/simulation.md, "Sampled-data controller").
-  if (*mode == Mode::open_loop) {
+  // The sampled-data controller (docs/embedding.md).
+  if (!has_gains) {
     for (const char* key : {"controller.sample_rate", "controller.limits"})
       if (r.present(key))
-        r.problem(key, "controller.mode = \"open_loop\" has no control law to sample or saturate (u = 0): remove " +
+        r.problem(key, "controller.mode = \"" + mode_name + "\" has no control law to sample or saturate (u = 0): remove " +
                            std::string(key) + " or choose a mode");
   } else if (r.present("controller.limits") && !r.present("controller.sample_rate")) {
     r.problem("controller.limits",
@@ -704,54 +681,40 @@ void validate_controller(Reader& r, Scenario& s, bool trim_ok) {
               "controller.sample_rate (Hz) too (the continuous law of the paper is unbounded)");
   }
 
-  if (designs && weights_ok) {
+  // The mode's own rules on the weights and the trim (validate_mode_inputs, through its create()).
+  if (has_gains && weights_ok) {
     const Status st = validate(c.weights);
     if (st != Status::ok)
       r.problem("controller.gamma", std::string(describe(st)) + " (got gamma = " + format_number(*gamma) +
                                         ", rho_u = " + format_number(*rho_u) + ")");
   }
+  if (trim_ok) check_mode_trim(r, s);
 
-  // The trim each mode is derived for (Sec. III.B, III.C).
-  if (trim_ok || r.present("trim.velocity")) {
-    const Trim<double>& t = s.trim.trim;
-    if (*mode == Mode::velocity_attitude && r.node("trim.body_rate") != nullptr && trim_ok && !t.body_rate.isZero(0.0))
-      r.problem("trim.body_rate",
-                "controller.mode = \"velocity_attitude\" needs trim.body_rate = [0, 0, 0] "
-                "(Omega0 = 0, Sec. III.B) (got " +
-                    format_vector(t.body_rate) + ")");
-    if ((*mode == Mode::hover || *mode == Mode::hover_velocity_only) && trim_ok) {
-      if (!t.velocity.isZero(0.0))
-        r.problem("trim.velocity", "controller.mode = \"" + mode_name +
-                                       "\" needs trim.velocity = [0, 0, 0] (Sigma0 = 0, Sec. III.C) (got " +
-                                       format_vector(t.velocity) + ")");
-      if (!t.body_rate.isZero(0.0))
-        r.problem("trim.body_rate", "controller.mode = \"" + mode_name +
-                                        "\" needs trim.body_rate = [0, 0, 0] (Omega0 = 0, Sec. III.C) (got " +
-                                        format_vector(t.body_rate) + ")");
-    }
-  }
-
-  if (!designs) return;
-  const std::string design_name(name_of(c.design));
+  if (!has_gains || (!design && r.refused("controller.design"))) return;  // one message for a wrong design
   if (c.design == DesignMethod::given) {
-    const GainUse use = gains_used_by(*mode);
-    const auto need = [&](bool used, const char* key, const std::optional<double>& value) {
-      if (!used) return;
+    const auto need = [&](int gain, const char* key, const std::optional<double>& value) {
+      if (!used.uses(gain)) return;
       if (!r.present(key)) {
         r.missing(key, "a number > 0; mode " + mode_name + " with design = \"given\" uses it");
-      } else if (value && !(*value > 0)) {
-        r.problem(key, "expected a number > 0 for mode " + mode_name +
-                           " (E > 0 needs every gain positive, Eqs. 25, 39, 47, 51) (got " + format_number(*value) +
-                           ")");
+        return;
       }
+      if (!value) return;
+      ControlGains<double> g;
+      (gain == 0 ? g.c_sigma : gain == 1 ? g.c_omega : g.c_omega_eps) = *value;
+      GainSet only;
+      (gain == 0 ? only.c_sigma : gain == 1 ? only.c_omega : only.c_omega_eps) = true;
+      const Status st = validate(g, only);
+      if (st != Status::ok)
+        r.problem(key, "expected a number > 0 for mode " + mode_name + ": " + describe(st) +
+                           " (Eqs. 25, 39, 47, 51) (got " + format_number(*value) + ")");
     };
-    need(use.c_sigma, "controller.c_sigma", c.c_sigma);
-    need(use.c_omega, "controller.c_omega", c.c_omega);
-    need(use.c_omega_eps, "controller.c_omega_eps", c.c_omega_eps);
+    need(0, "controller.c_sigma", c.c_sigma);
+    need(1, "controller.c_omega", c.c_omega);
+    need(2, "controller.c_omega_eps", c.c_omega_eps);
   } else if (c.design == DesignMethod::bounds && !r.present("controller.margin")) {
     r.missing("controller.margin", "a number > 1; design = \"bounds\" sets each gain to margin x its analytic bound");
   } else if (c.design == DesignMethod::min_energy && !r.present("controller.beta")) {
-    r.missing("controller.beta", "a number; design = \"min_energy\" minimizes J subject to lambda_max(M) <= beta");
+    r.missing("controller.beta", "a number < 0; design = \"min_energy\" minimizes J subject to lambda_max(M) <= beta");
   } else if (c.design == DesignMethod::max_convergence && !r.present("controller.energy")) {
     r.missing("controller.energy", "a number > 0; design = \"max_convergence\" minimizes lambda_max(M) at J = energy");
   }
@@ -777,14 +740,15 @@ void validate_gust(Reader& r, Scenario& s, bool trim_ok) {
   if (!model) return;
 
   if (*model == GustModel::dryden) {
-    // Fig. 2: the filters need the span b, L_w and the airspeed V_t = |Sigma0| > 0.
+    // Fig. 2: the filters need the span b, L_w and the airspeed V_t = |Sigma0|.
     if (!r.present("vehicle.span"))
       r.missing("vehicle.span",
                 "a number > 0: the wing span b (ft or m) the Dryden gust filters of Fig. 2 need "
                 "(gust.model = \"dryden\")");
     if (!r.present("gust.scale_length"))
       r.missing("gust.scale_length", "a number > 0: the turbulence scale length L_w (ft or m) of the Dryden filters");
-    if (trim_ok && !(s.trim.trim.velocity.norm() > 0))
+    // The filters' own rule on the airspeed (DrydenFilter::create: non_positive_speed at hover).
+    if (trim_ok && validate_speed(s.trim.trim.velocity.norm()) != Status::ok)
       r.problem("gust.model",
                 "the Dryden gust model is undefined at hover: its filters need the airspeed "
                 "V_t = |trim.velocity| > 0 (got |Sigma0| = 0; ERRATA 13); use gust.model = "
@@ -816,47 +780,49 @@ void validate_simulation(Reader& r, Scenario& s) {
   sim.output_step = r.number("simulation.output_step");
   sim.rtol = r.number("simulation.rtol");
   sim.atol = r.number("simulation.atol");
-  sim.method = r.choice<IntegrationMethod>("simulation.method");
+  sim.method = r.choice<sim::Method>("simulation.method");
   sim.substeps = r.integer("simulation.substeps");
   sim.max_step = r.number("simulation.max_step");
   sim.max_steps = r.integer("simulation.max_steps");
   sim.initial_step = r.number("simulation.initial_step");
-  if (s.controller.sample_rate && sim.method &&
-      (*sim.method == IntegrationMethod::exponential_rk4 || *sim.method == IntegrationMethod::exponential_rk4_gust))
-    r.problem("simulation.method",
-              std::string(name_of(*sim.method)) +
-                  " linearizes the continuous law about the trim and cannot integrate "
-                  "the sampled-data controller (controller.sample_rate): use rk4_hold, adams or bdf");
-  if (sim.duration && sim.output_step && *sim.output_step > *sim.duration)
-    r.problem("simulation.output_step", "must not exceed simulation.duration = " + format_number(*sim.duration) +
-                                            " (got " + format_number(*sim.output_step) + ")");
-
-  // Bound the time grids: past 2^53 points their indices are not exact (and count_to loops), and
-  // long before that the run could not finish or hold its CSV. Defaults as `run` applies them.
+  if (s.controller.sample_rate && sim.method && !sim::integrates_sampled_loops(*sim.method))
+    r.problem("simulation.method", std::string(sim::name_of(*sim.method)) +
+                                       " linearizes the continuous law about the trim and cannot integrate "
+                                       "the sampled-data controller (controller.sample_rate): use rk4_hold, adams or bdf");
   if (!sim.duration) return;
-  constexpr double kMaxPoints = 1e9;
-  const auto check_grid = [&](const char* step_key, std::optional<double> step, double fallback, const char* what) {
-    if (r.present(step_key) && !step) return;  // already reported
-    const double dt = step.value_or(fallback);
-    const double points = *sim.duration / dt;
-    if (!(points > kMaxPoints)) return;
-    // Blame the less usual of the two values (typical: 60 s, 0.01 s).
-    const bool step_to_blame = step && 0.01 / dt > *sim.duration / 60;
-    r.problem(step_to_blame ? step_key : "simulation.duration",
-              "simulation.duration / " + std::string(step_key) + " = " + format_number(*sim.duration) + " s / " +
-                  format_number(dt) + " s is " + approximately(points) + " " + what + "; at most " +
-                  format_number(kMaxPoints) + " are supported");
-  };
-  check_grid("simulation.output_step", sim.output_step, std::min(0.01, *sim.duration), "output rows");
-  if (const std::optional<double>& rate = s.controller.sample_rate) {
-    const double samples = *sim.duration * *rate;
-    if (samples > kMaxPoints)
-      r.problem("controller.sample_rate",
-                "simulation.duration x controller.sample_rate = " + format_number(*sim.duration) + " s x " +
-                    format_number(*rate) + " Hz is " + approximately(samples) + " controller samples; at most " +
-                    format_number(kMaxPoints) + " are supported");
+
+  // The time grids with the defaults `run` applies (resolve_settings), checked by the rules of
+  // sim::validate; past max_grid_points the grids are not exact, and long before that the run
+  // could not finish or hold its CSV.
+  const RunSettings settings = resolve_settings(s);
+  const sim::SimulationOptions& o = settings.options;
+  if (r.present("simulation.output_step") && !sim.output_step) return;  // already reported
+  if (o.output_step > o.duration) {
+    r.problem("simulation.output_step", "must not exceed simulation.duration = " + format_number(o.duration) +
+                                            " (got " + format_number(o.output_step) + ")");
+    return;
   }
-  if (s.gust.model != GustModel::none) check_grid("gust.sample_time", s.gust.sample_time, 0.01, "noise holds");
+  const auto check_grid = [&](const char* step_key, bool step_given, double dt, const char* what) {
+    const double points = o.duration / dt;
+    if (sim::is_valid_grid(points)) return;
+    // Blame the less usual of the two values (typical: 60 s, 0.01 s).
+    const bool step_to_blame = step_given && 0.01 / dt > o.duration / 60;
+    r.problem(step_to_blame ? step_key : "simulation.duration",
+              "simulation.duration / " + std::string(step_key) + " = " + format_number(o.duration) + " s / " +
+                  format_number(dt) + " s is " + approximately(points) + " " + what + "; at most " +
+                  format_number(sim::max_grid_points) + " are supported");
+  };
+  check_grid("simulation.output_step", sim.output_step.has_value(), o.output_step, "output rows");
+  if (const std::optional<double>& rate = s.controller.sample_rate) {
+    const double samples = o.duration * *rate;
+    if (!sim::is_valid_grid(samples))
+      r.problem("controller.sample_rate",
+                "simulation.duration x controller.sample_rate = " + format_number(o.duration) + " s x " +
+                    format_number(*rate) + " Hz is " + approximately(samples) + " controller samples; at most " +
+                    format_number(sim::max_grid_points) + " are supported");
+  }
+  if (s.gust.model != GustModel::none && !(r.present("gust.sample_time") && !s.gust.sample_time))
+    check_grid("gust.sample_time", s.gust.sample_time.has_value(), o.hold, "noise holds");
 }
 
 void validate_sweep(Reader& r, Scenario& s) {
@@ -911,6 +877,11 @@ void validate_sweep(Reader& r, Scenario& s) {
         message = read_string(e, spec, x);
         if (message.empty()) sweep.values.emplace_back(x);
       }
+      if (message.empty()) {
+        Location at = location_of(e.source());
+        if (at.line == 0) at = r.where("sweep.values");  // a --set value: no positions
+        sweep.value_locations.push_back(at);
+      }
       return message.empty() ? message : message + ", as " + std::string(spec.path) + " takes";
     }) && ok;
   }
@@ -918,7 +889,8 @@ void validate_sweep(Reader& r, Scenario& s) {
   if (r.present("sweep.seeds")) {
     ok = r.for_each_element("sweep.seeds", [&](const toml::node& e) -> std::string {
       const auto* i = e.as_integer();
-      if (i == nullptr || i->get() < 0) return "expected an integer >= 0 (got " + describe_node(e) + ")";
+      if (i == nullptr || !in_range(*find_key("sweep.seeds"), double(i->get())))
+        return "expected an integer >= 0 (got " + describe_node(e) + ")";
       sweep.seeds.push_back(i->get());
       return {};
     }) && ok;
@@ -927,10 +899,12 @@ void validate_sweep(Reader& r, Scenario& s) {
     const KeySpec& spec = *find_key("sweep.designs");
     ok = r.for_each_element("sweep.designs", [&](const toml::node& e) -> std::string {
       const auto* str = e.as_string();
-      if (str == nullptr || !is_choice(spec, str->get()))
-        return "expected one of the design methods (got " + describe_node(e) + ")";
-      const auto it = std::find(spec.choices.begin(), spec.choices.end(), str->get());
-      sweep.designs.push_back(static_cast<DesignMethod>(it - spec.choices.begin()));
+      const std::optional<DesignMethod> d = str != nullptr ? choice_named<DesignMethod>(str->get()) : std::nullopt;
+      if (!d) {
+        const std::string hint = str != nullptr ? choice_hint(spec, str->get()) : std::string();
+        return "expected one of the design methods (got " + describe_node(e) + ")" + (hint.empty() ? "" : "; " + hint);
+      }
+      sweep.designs.push_back(*d);
       return {};
     }) && ok;
   }
@@ -939,23 +913,11 @@ void validate_sweep(Reader& r, Scenario& s) {
 
 // ---- the normalized problem ------------------------------------------------------------------
 
-/// Empty when every scale of the normalization (Sec. VII.B) and the normalized vehicle and trim are
-/// finite, non-zero doubles; else the input key most likely to blame (the one furthest from 1 in
-/// magnitude). Without this, m_s = 1e-308 passes every range check and then trips the core's
-/// asserts (r_g overflows), and m_s = 1e308 makes the physical gains infinite.
-std::string unrepresentable_scale(const Scenario& s, const Normalizationd& n) {
-  const auto usable = [](double x) { return std::isfinite(x) && std::abs(x) >= std::numeric_limits<double>::min(); };
-  bool ok = true;
-  for (const double x : {n.length(), n.time(), n.rate(), n.force(), n.moment(), n.inertia(), n.gain_sigma(),
-                         n.gain_omega(), n.gain_omega_eps(), n.gain_eta()})
-    ok = ok && usable(x);
-  if (ok) {
-    const MassPropertiesd& body = s.vehicle.body;
-    const Trim<double> trim = n.normalize(s.trim.trim);
-    ok = MassPropertiesd::create(body.mass() / n.mass(), Matrix3<double>(body.inertia() / n.inertia())).ok() &&
-         trim.velocity.allFinite() && trim.body_rate.allFinite();
-  }
-  if (ok) return {};
+/// The input key most likely to blame when the scales of Sec. VII.B are not representable
+/// (Normalization::create: scale_not_representable): the one furthest from 1 in magnitude.
+/// Without the check, m_s = 1e-308 passes every range check and then trips the core's asserts
+/// (r_g overflows), and m_s = 1e308 makes the physical gains infinite.
+std::string unrepresentable_scale_key(const Scenario& s) {
   const double mass = std::abs(std::log10(s.vehicle.mass));
   const double inertia = std::abs(std::log10(s.vehicle.body.inertia_norm()));
   const double speed = std::abs(std::log10(s.trim.reference_speed));
@@ -970,7 +932,7 @@ void add_overrides(const std::vector<Override>& overrides, std::vector<toml::tab
                    Diagnostics& diagnostics) {
   documents.reserve(overrides.size());
   for (const Override& o : overrides) {
-    const Location at{"--set " + o.key, 0, 0};
+    const Location at = o.origin ? *o.origin : Location{"--set " + o.key, 0, 0};
     const KeySpec* spec = find_key(o.key);
     if (spec == nullptr) {
       diagnostics.add(at, o.key, "unknown key (" + unknown_key_hint(o.key, true) + ")");
@@ -1072,17 +1034,17 @@ Scenario load_scenario_text(std::string_view text, const std::string& display_pa
   validate_sweep(reader, s);
 
   if (diagnostics.empty()) {
-    const auto normalization = Normalizationd::create(s.vehicle.body, s.trim.reference_speed);
-    if (!normalization.ok()) {
-      reader.problem("trim.reference_speed", describe(normalization.status));
-    } else if (const std::string key = unrepresentable_scale(s, normalization.value); !key.empty()) {
-      reader.problem(key, "the scales of Sec. VII.B overflow or underflow double precision (m_s = " +
-                              format_number(s.vehicle.mass) +
-                              ", ||I_M|| = " + format_number(s.vehicle.body.inertia_norm()) +
-                              ", U0 = " + format_number(s.trim.reference_speed) +
-                              "): give the vehicle and trim in units where they are moderate numbers");
+    const auto normalization = Normalizationd::create(s.vehicle.body, s.trim.trim, s.trim.reference_speed);
+    if (normalization.status() == Status::scale_not_representable) {
+      reader.problem(unrepresentable_scale_key(s),
+                     "the scales of Sec. VII.B overflow or underflow double precision (m_s = " +
+                         format_number(s.vehicle.mass) + ", ||I_M|| = " + format_number(s.vehicle.body.inertia_norm()) +
+                         ", U0 = " + format_number(s.trim.reference_speed) +
+                         "): give the vehicle and trim in units where they are moderate numbers");
+    } else if (!normalization.ok()) {
+      reader.problem("trim.reference_speed", describe(normalization.status()));
     } else {
-      s.normalization = normalization.value;
+      s.normalization = normalization.value();
     }
   }
   if (!diagnostics.empty()) throw ScenarioError(diagnostics.sorted());

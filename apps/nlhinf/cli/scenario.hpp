@@ -1,44 +1,22 @@
 #pragma once
 /// @file
-/// A scenario file (CONTRACT.md, "Scenario file"), loaded and validated.
+/// A scenario file (docs/scenario-format.md), loaded and validated.
 ///
 /// Loading collects every problem it finds — unknown keys (with the nearest valid key), wrong
-/// types, out-of-range values, missing keys, inconsistent combinations — and throws one
+/// types, values a rule refuses, missing keys, inconsistent combinations — and throws one
 /// ScenarioError (exit 3) that lists them all, each as "FILE:LINE:COL: KEY: what was expected
 /// (got ...)". Unreadable files — missing, folders, dangling links, or over 16 MiB (a scenario is
-/// a few kB) — throw Error(ExitCode::file_io) (exit 6). The format: docs/scenario-format.md.
+/// a few kB) — throw Error(ExitCode::file_io) (exit 6).
 ///
-/// Semantics fixed here (the CLI's reading of the contract):
-/// - `schema = 1` is required; `units` is "imperial" (default) or "si" — both are consistent unit
-///   systems, so the equations are the same; the choice matters for defaults in physical units.
-/// - [vehicle] is required: `mass` > 0 and `inertia = { xx, yy, zz, xy, xz, yz }` with xx, yy, zz
-///   required and the products defaulting to 0. The products enter I_M with a minus sign
-///   (ERRATA 9), and I_M must be symmetric positive definite (MassProperties::create).
-///   `file = "PATH"` (relative to the scenario's folder) loads a file holding a [vehicle] table;
-///   keys given next to `file` — and --set overrides — replace the file's, one key at a time.
-///   `span` (> 0) and `name` are optional.
-/// - [trim] is required: `velocity` Σ0 is required, `body_rate` Ω0 defaults to [0, 0, 0];
-///   `reference_speed` (> 0) defaults to U0 = velocity[0] and is required when U0 ≤ 0.
-/// - [controller] is required with `mode`. Unless the mode is open_loop, `gamma` and `rho_u` are
-///   required and γ > ρu; ρσ, ρω, ρη default to 1. velocity_attitude needs Ω0 = 0, the hover
-///   modes need Σ0 = Ω0 = 0. `design` defaults to "given", `gains` to "normalized".
-///   design = "given" needs the gains the mode uses, each > 0: velocity_body_rate c_sigma,
-///   c_omega; velocity_attitude and hover c_sigma, c_omega, c_omega_eps; hover_velocity_only
-///   c_sigma. design = "bounds" needs `margin` (> 1); "min_energy" needs `beta`;
-///   "max_convergence" needs `energy` (> 0). Gains a mode does not use may be given (≥ 0).
-/// - [initial], [gust], [simulation] and [sweep] are optional and only type- and range-checked
-///   here (later commands use them): every number finite, durations and steps > 0,
-///   output_step ≤ duration, intensity ≥ 0, substeps ≥ 1, seeds ≥ 0, max_steps ≥ 1; a gust model
-///   is checked against the vehicle and trim: "dryden" needs vehicle.span, gust.scale_length and a
-///   moving trim (|Σ0| > 0; ERRATA 13: use "gauss_markov" at hover), "gauss_markov" needs
-///   force_intensity, moment_intensity (each ≥ 0) and correlation_time; [sweep] needs `parameter`
-///   (a scalar key path) and a non-empty `values` array whose entries are valid for that key.
-///   duration / output_step (output rows) and, with a gust, duration / sample_time (holds) are at
-///   most 1e9, so the time grids stay exact and a run can end.
-/// - The scales of the normalization (Sec. VII.B) must be finite, non-zero doubles (m_s = 1e-308
-///   is refused, naming the key furthest from 1 in magnitude).
-/// - `--set KEY=VALUE` replaces one scalar or array key with VALUE in TOML value syntax before
-///   validation; its problems are reported as "--set KEY".
+/// The loader checks syntax and types; every rule on the values is the library's (the schema names
+/// each number's rule, and the vehicle, the trim, the mode, the gust filters, the normalization and
+/// the simulation options are validated by the objects the commands will build, their statuses
+/// mapped to the offending key). What the tool adds of its own: which keys each mode and design
+/// need, `limits` only with `sample_rate`, β < 0 for min_energy.
+///
+/// `--set KEY=VALUE` replaces one scalar or array key with VALUE in TOML value syntax before
+/// validation; its problems are reported as "--set KEY" (or at the override's origin, for the
+/// points of a sweep: the position of the value in sweep.values).
 
 #include <cstdint>
 #include <limits>
@@ -46,41 +24,24 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
 
+#include <nlhinf/control/modes.hpp>
+#include <nlhinf/control/sampled_controller.hpp>
 #include <nlhinf/core/gains.hpp>
 #include <nlhinf/core/mass_properties.hpp>
 #include <nlhinf/core/normalization.hpp>
 #include <nlhinf/core/rigid_body.hpp>
+#include <nlhinf/core/units.hpp>
 #include <nlhinf/core/weights.hpp>
+#include <nlhinf/sim/options.hpp>
 
+#include "cli/choices.hpp"
 #include "cli/errors.hpp"
 
 namespace nlhinf::cli {
-
-enum class Units { imperial, si };
-enum class Mode { velocity_body_rate, velocity_attitude, hover, hover_velocity_only, open_loop };
-enum class DesignMethod { given, bounds, min_energy, max_convergence };
-enum class GainUnits { normalized, physical };
-enum class GustModel { none, dryden, gauss_markov };
-enum class IntegrationMethod { adams, bdf, rk4_hold, exponential_rk4, exponential_rk4_gust };
-
-/// The scenario-file spelling of each enumerator ("velocity_body_rate", "given", ...).
-[[nodiscard]] std::string_view name_of(Units u) noexcept;
-[[nodiscard]] std::string_view name_of(Mode m) noexcept;
-[[nodiscard]] std::string_view name_of(DesignMethod d) noexcept;
-[[nodiscard]] std::string_view name_of(GainUnits g) noexcept;
-[[nodiscard]] std::string_view name_of(GustModel g) noexcept;
-[[nodiscard]] std::string_view name_of(IntegrationMethod m) noexcept;
-
-/// The gains a mode feeds back (Eqs. 31, 45, 48, 52).
-struct GainUse {
-  bool c_sigma = false;
-  bool c_omega = false;
-  bool c_omega_eps = false;  ///< and hence Cη of Eq. (41)
-};
-[[nodiscard]] GainUse gains_used_by(Mode m) noexcept;
 
 /// [vehicle], physical units of the file.
 struct VehicleSpec {
@@ -101,18 +62,17 @@ struct TrimSpec {
 
 /// [controller].
 struct ControllerSpec {
-  Mode mode = Mode::open_loop;
+  ModeId mode = ModeId::of<OpenLoopMode>();
   nlhinf::DesignWeightsd weights;  ///< γ, ρσ, ρω, ρη, ρu (core defaults where not given)
   DesignMethod design = DesignMethod::given;
   GainUnits gains = GainUnits::normalized;
   std::optional<double> c_sigma, c_omega, c_omega_eps;  ///< in the units of `gains`
   std::optional<double> margin, beta, energy;
   /// Sampled-data controller (control/sampled_controller.hpp): the rate f_s (Hz) of the
-  /// zero-order hold; absent = the continuous law. Limits: |u_σ,i| ≤ force_limit(i) (lbf or N),
-  /// |u_ω,i| ≤ moment_limit(i) (ft*lbf or N*m); +infinity where not given.
+  /// zero-order hold; absent = the continuous law. Limits per axis, physical units; +infinity
+  /// where not given.
   std::optional<double> sample_rate;
-  nlhinf::Vector3<double> force_limit = nlhinf::Vector3<double>::Constant(std::numeric_limits<double>::infinity());
-  nlhinf::Vector3<double> moment_limit = nlhinf::Vector3<double>::Constant(std::numeric_limits<double>::infinity());
+  nlhinf::SaturationLimitsd limits;
   bool force_limit_given = false;
   bool moment_limit_given = false;
 };
@@ -124,7 +84,7 @@ struct InitialSpec {
   nlhinf::Vector3<double> attitude_deg = nlhinf::Vector3<double>::Zero();    ///< φ, θ, ψ (3-2-1), degrees
 };
 
-/// [gust] (no defaults are applied here: the commands that simulate choose them).
+/// [gust] as given (the defaults are applied by resolve_settings, cli/settings.hpp).
 /// gauss_markov: force_intensity / moment_intensity are the rms of the body-axis disturbance
 /// force [d_x, d_y, d_z] (lbf or N) and moment [d_l, d_m, d_n] (ft*lbf or N*m), correlation_time
 /// the correlation time of all six (s). (Plain vectors with flags rather than optional<Vector3>:
@@ -140,11 +100,11 @@ struct GustSpec {
   std::optional<double> correlation_time;
 };
 
-/// [simulation] (no defaults applied here: `run` chooses them, docs/simulation.md).
+/// [simulation] as given (the defaults are applied by resolve_settings, cli/settings.hpp).
 struct SimulationSpec {
   std::optional<double> duration, output_step, rtol, atol;
   std::optional<double> max_step, initial_step;  ///< CVODE largest / first step (s)
-  std::optional<IntegrationMethod> method;       ///< empty: `run` picks (rk4_hold with a gust, adams without)
+  std::optional<sim::Method> method;             ///< empty: chosen from the loop (cli/settings.hpp)
   std::optional<std::int64_t> substeps;
   std::optional<std::int64_t> max_steps;  ///< step budget of the whole run
 };
@@ -156,6 +116,7 @@ using SweepValue = std::variant<double, std::int64_t, std::string>;
 struct SweepSpec {
   std::string parameter;
   std::vector<SweepValue> values;
+  std::vector<Location> value_locations;  ///< where each value is written
   std::vector<std::int64_t> seeds;
   std::vector<DesignMethod> designs;
 };
@@ -164,7 +125,7 @@ struct SweepSpec {
 struct Scenario {
   std::string path;  ///< the scenario file as the user named it
   int schema = 1;
-  Units units = Units::imperial;
+  UnitSystem units = UnitSystem::imperial;
   VehicleSpec vehicle;
   TrimSpec trim;
   ControllerSpec controller;
@@ -181,10 +142,14 @@ struct Scenario {
   [[nodiscard]] Location where(std::string_view key) const;
 };
 
-/// One `--set KEY=VALUE` override: KEY a dotted key path, VALUE in TOML value syntax.
+/// One `--set KEY=VALUE` override: KEY a dotted key path, VALUE in TOML value syntax. `origin`,
+/// when given, is where its problems are reported instead of "--set KEY" (a sweep's value).
 struct Override {
+  Override(std::string key_path, std::string toml_value, std::optional<Location> where = std::nullopt)
+      : key(std::move(key_path)), value(std::move(toml_value)), origin(std::move(where)) {}
   std::string key;
   std::string value;
+  std::optional<Location> origin;
 };
 
 /// Splits "KEY=VALUE" at the first '='; throws Error(ExitCode::usage) when there is none or KEY is empty.

@@ -3,91 +3,122 @@
 #include <algorithm>
 #include <limits>
 
+#include <nlhinf/control/sampled_controller.hpp>
+#include <nlhinf/core/mass_properties.hpp>
+#include <nlhinf/core/normalization.hpp>
+#include <nlhinf/core/weights.hpp>
+#include <nlhinf/design/problem.hpp>
+#include <nlhinf/gust/parameters.hpp>
+#include <nlhinf/sim/options.hpp>
+
+#include "cli/choices.hpp"
+
 namespace nlhinf::cli {
 namespace {
 
 using K = ValueKind;
-using R = Range;
 
-const std::vector<std::string_view> kModes{"velocity_body_rate", "velocity_attitude", "hover", "hover_velocity_only",
-                                           "open_loop"};
-const std::vector<std::string_view> kDesigns{"given", "bounds", "min_energy", "max_convergence"};
+// The rules, each deciding by the library function that owns it.
+const NumberRule kMass{" > 0", [](double x) { return validate_mass(x) == Status::ok; }};
+const NumberRule kInertiaComponent{"", [](double) { return true; }};  // I_M as a whole: MassProperties::create
+const NumberRule kSpan{" > 0", [](double x) { return validate_span(x) == Status::ok; }};
+const NumberRule kSpeed{" > 0", [](double x) { return validate_speed(x) == Status::ok; }};
+const NumberRule kWeight{" > 0", [](double x) { return validate_weight(x) == Status::ok; }};
+// A gain the mode does not use may be given as 0; those it uses must be > 0 (validate_mode_inputs).
+const NumberRule kGiven{" >= 0", [](double x) { return x >= 0; }};
+const NumberRule kMargin{" > 1", [](double x) { return is_valid_margin(x); }};
+// The tool asks β < 0 (λmax ≤ β must certify λmax < 0); the library takes any β (infeasible when β ≥ 0).
+const NumberRule kBeta{" < 0", [](double x) { return x < 0; }};
+const NumberRule kEnergy{" > 0", [](double x) { return is_valid_energy(x); }};
+const NumberRule kSampleRate{" > 0", [](double x) { return sim::is_valid_sample_rate(x); }};
+const NumberRule kLimit{" > 0", [](double x) { return validate_limit(x) == Status::ok; }};
+const NumberRule kScaleLength{" > 0", [](double x) { return validate_scale_length(x) == Status::ok; }};
+const NumberRule kIntensity{" >= 0", [](double x) { return validate_intensity(x) == Status::ok; }};
+const NumberRule kSeed{" >= 0", [](double x) { return x >= 0; }};  // Philox takes an unsigned 64-bit seed
+const NumberRule kSampleTime{" > 0", [](double x) { return validate_sample_time(x) == Status::ok; }};
+const NumberRule kCorrelationTime{" > 0", [](double x) { return validate_correlation_time(x) == Status::ok; }};
+const NumberRule kTime{" > 0", [](double x) { return sim::is_positive_time(x); }};
+const NumberRule kTolerance{" > 0", [](double x) { return sim::is_valid_tolerance(x); }};
+const NumberRule kStepCount{" >= 1", [](double x) { return sim::is_valid_step_count(x); }};
+
+const std::vector<std::string_view> kModes = choice_names<ModeId>();
+const std::vector<std::string_view> kDesigns = choice_names<DesignMethod>();
 
 std::vector<KeySpec> make_keys() {
   // clang-format off
   return {
-    {"schema", K::integer, R::any, {}, false, false},
-    {"units", K::string, R::any, {"imperial", "si"}, false, false},
+    {"schema", K::integer, nullptr, {}, false, false},
+    {"units", K::string, nullptr, choice_names<UnitSystem>(), false, false},
 
-    {"vehicle", K::table, R::any, {}, false, true},
-    {"vehicle.file", K::string, R::any, {}, false, false},
-    {"vehicle.name", K::string, R::any, {}, false, true},
-    {"vehicle.mass", K::number, R::positive, {}, true, true},
-    {"vehicle.inertia", K::table, R::any, {}, false, true},
-    {"vehicle.inertia.xx", K::number, R::any, {}, true, true},
-    {"vehicle.inertia.yy", K::number, R::any, {}, true, true},
-    {"vehicle.inertia.zz", K::number, R::any, {}, true, true},
-    {"vehicle.inertia.xy", K::number, R::any, {}, true, true},
-    {"vehicle.inertia.xz", K::number, R::any, {}, true, true},
-    {"vehicle.inertia.yz", K::number, R::any, {}, true, true},
-    {"vehicle.span", K::number, R::positive, {}, true, true},
+    {"vehicle", K::table, nullptr, {}, false, true},
+    {"vehicle.file", K::string, nullptr, {}, false, false},
+    {"vehicle.name", K::string, nullptr, {}, false, true},
+    {"vehicle.mass", K::number, &kMass, {}, true, true},
+    {"vehicle.inertia", K::table, nullptr, {}, false, true},
+    {"vehicle.inertia.xx", K::number, &kInertiaComponent, {}, true, true},
+    {"vehicle.inertia.yy", K::number, &kInertiaComponent, {}, true, true},
+    {"vehicle.inertia.zz", K::number, &kInertiaComponent, {}, true, true},
+    {"vehicle.inertia.xy", K::number, &kInertiaComponent, {}, true, true},
+    {"vehicle.inertia.xz", K::number, &kInertiaComponent, {}, true, true},
+    {"vehicle.inertia.yz", K::number, &kInertiaComponent, {}, true, true},
+    {"vehicle.span", K::number, &kSpan, {}, true, true},
 
-    {"trim", K::table, R::any, {}, false, false},
-    {"trim.velocity", K::vector3, R::any, {}, false, false},
-    {"trim.body_rate", K::vector3, R::any, {}, false, false},
-    {"trim.reference_speed", K::number, R::positive, {}, true, false},
+    {"trim", K::table, nullptr, {}, false, false},
+    {"trim.velocity", K::vector3, nullptr, {}, false, false},
+    {"trim.body_rate", K::vector3, nullptr, {}, false, false},
+    {"trim.reference_speed", K::number, &kSpeed, {}, true, false},
 
-    {"controller", K::table, R::any, {}, false, false},
-    {"controller.mode", K::string, R::any, kModes, true, false},
-    {"controller.gamma", K::number, R::positive, {}, true, false},
-    {"controller.rho_sigma", K::number, R::positive, {}, true, false},
-    {"controller.rho_omega", K::number, R::positive, {}, true, false},
-    {"controller.rho_eta", K::number, R::positive, {}, true, false},
-    {"controller.rho_u", K::number, R::positive, {}, true, false},
-    {"controller.design", K::string, R::any, kDesigns, true, false},
-    {"controller.gains", K::string, R::any, {"normalized", "physical"}, true, false},
-    {"controller.c_sigma", K::number, R::non_negative, {}, true, false},
-    {"controller.c_omega", K::number, R::non_negative, {}, true, false},
-    {"controller.c_omega_eps", K::number, R::non_negative, {}, true, false},
-    {"controller.margin", K::number, R::above_one, {}, true, false},
-    {"controller.beta", K::number, R::negative, {}, true, false},
-    {"controller.energy", K::number, R::positive, {}, true, false},
-    {"controller.sample_rate", K::number, R::positive, {}, false, false},
-    {"controller.limits", K::table, R::any, {}, false, false},
-    {"controller.limits.force", K::vector3, R::positive, {}, false, false},
-    {"controller.limits.moment", K::vector3, R::positive, {}, false, false},
+    {"controller", K::table, nullptr, {}, false, false},
+    {"controller.mode", K::string, nullptr, kModes, true, false},
+    {"controller.gamma", K::number, &kWeight, {}, true, false},
+    {"controller.rho_sigma", K::number, &kWeight, {}, true, false},
+    {"controller.rho_omega", K::number, &kWeight, {}, true, false},
+    {"controller.rho_eta", K::number, &kWeight, {}, true, false},
+    {"controller.rho_u", K::number, &kWeight, {}, true, false},
+    {"controller.design", K::string, nullptr, kDesigns, true, false},
+    {"controller.gains", K::string, nullptr, choice_names<GainUnits>(), true, false},
+    {"controller.c_sigma", K::number, &kGiven, {}, true, false},
+    {"controller.c_omega", K::number, &kGiven, {}, true, false},
+    {"controller.c_omega_eps", K::number, &kGiven, {}, true, false},
+    {"controller.margin", K::number, &kMargin, {}, true, false},
+    {"controller.beta", K::number, &kBeta, {}, true, false},
+    {"controller.energy", K::number, &kEnergy, {}, true, false},
+    {"controller.sample_rate", K::number, &kSampleRate, {}, false, false},
+    {"controller.limits", K::table, nullptr, {}, false, false},
+    {"controller.limits.force", K::vector3, &kLimit, {}, false, false},
+    {"controller.limits.moment", K::vector3, &kLimit, {}, false, false},
 
-    {"initial", K::table, R::any, {}, false, false},
-    {"initial.velocity_error", K::vector3, R::any, {}, false, false},
-    {"initial.rate_error", K::vector3, R::any, {}, false, false},
-    {"initial.attitude_deg", K::vector3, R::any, {}, false, false},
+    {"initial", K::table, nullptr, {}, false, false},
+    {"initial.velocity_error", K::vector3, nullptr, {}, false, false},
+    {"initial.rate_error", K::vector3, nullptr, {}, false, false},
+    {"initial.attitude_deg", K::vector3, nullptr, {}, false, false},
 
-    {"gust", K::table, R::any, {}, false, false},
-    {"gust.model", K::string, R::any, {"none", "dryden", "gauss_markov"}, true, false},
-    {"gust.scale_length", K::number, R::positive, {}, true, false},
-    {"gust.intensity", K::number, R::non_negative, {}, true, false},
-    {"gust.seed", K::integer, R::non_negative, {}, true, false},
-    {"gust.sample_time", K::number, R::positive, {}, true, false},
-    {"gust.force_intensity", K::vector3, R::non_negative, {}, false, false},
-    {"gust.moment_intensity", K::vector3, R::non_negative, {}, false, false},
-    {"gust.correlation_time", K::number, R::positive, {}, true, false},
+    {"gust", K::table, nullptr, {}, false, false},
+    {"gust.model", K::string, nullptr, choice_names<GustModel>(), true, false},
+    {"gust.scale_length", K::number, &kScaleLength, {}, true, false},
+    {"gust.intensity", K::number, &kIntensity, {}, true, false},
+    {"gust.seed", K::integer, &kSeed, {}, true, false},
+    {"gust.sample_time", K::number, &kSampleTime, {}, true, false},
+    {"gust.force_intensity", K::vector3, &kIntensity, {}, false, false},
+    {"gust.moment_intensity", K::vector3, &kIntensity, {}, false, false},
+    {"gust.correlation_time", K::number, &kCorrelationTime, {}, true, false},
 
-    {"simulation", K::table, R::any, {}, false, false},
-    {"simulation.duration", K::number, R::positive, {}, true, false},
-    {"simulation.output_step", K::number, R::positive, {}, true, false},
-    {"simulation.rtol", K::number, R::positive, {}, true, false},
-    {"simulation.atol", K::number, R::positive, {}, true, false},
-    {"simulation.method", K::string, R::any, {"adams", "bdf", "rk4_hold", "exponential_rk4", "exponential_rk4_gust"}, true, false},
-    {"simulation.substeps", K::integer, R::at_least_one, {}, true, false},
-    {"simulation.max_step", K::number, R::positive, {}, true, false},
-    {"simulation.max_steps", K::integer, R::at_least_one, {}, true, false},
-    {"simulation.initial_step", K::number, R::positive, {}, true, false},
+    {"simulation", K::table, nullptr, {}, false, false},
+    {"simulation.duration", K::number, &kTime, {}, true, false},
+    {"simulation.output_step", K::number, &kTime, {}, true, false},
+    {"simulation.rtol", K::number, &kTolerance, {}, true, false},
+    {"simulation.atol", K::number, &kTolerance, {}, true, false},
+    {"simulation.method", K::string, nullptr, choice_names<sim::Method>(), true, false},
+    {"simulation.substeps", K::integer, &kStepCount, {}, true, false},
+    {"simulation.max_step", K::number, &kTime, {}, true, false},
+    {"simulation.max_steps", K::integer, &kStepCount, {}, true, false},
+    {"simulation.initial_step", K::number, &kTime, {}, true, false},
 
-    {"sweep", K::table, R::any, {}, false, false},
-    {"sweep.parameter", K::string, R::any, {}, false, false},
-    {"sweep.values", K::scalar_array, R::any, {}, false, false},
-    {"sweep.seeds", K::integer_array, R::non_negative, {}, false, false},
-    {"sweep.designs", K::string_array, R::any, kDesigns, false, false},
+    {"sweep", K::table, nullptr, {}, false, false},
+    {"sweep.parameter", K::string, nullptr, {}, false, false},
+    {"sweep.values", K::scalar_array, nullptr, {}, false, false},
+    {"sweep.seeds", K::integer_array, &kSeed, {}, false, false},
+    {"sweep.designs", K::string_array, nullptr, kDesigns, false, false},
   };
   // clang-format on
 }
@@ -102,17 +133,7 @@ std::string_view leaf_of(std::string_view path) {
   return dot == std::string_view::npos ? path : path.substr(dot + 1);
 }
 
-std::string range_text(Range r) {
-  switch (r) {
-    case Range::any: return "";
-    case Range::positive: return " > 0";
-    case Range::negative: return " < 0";
-    case Range::non_negative: return " >= 0";
-    case Range::above_one: return " > 1";
-    case Range::at_least_one: return " >= 1";
-  }
-  return "";
-}
+std::string range_text(const KeySpec& spec) { return spec.rule != nullptr ? spec.rule->text : ""; }
 
 std::string choices_text(const std::vector<std::string_view>& choices) {
   std::string out;
@@ -144,11 +165,11 @@ const KeySpec* find_key(std::string_view path) {
 std::string describe_expected(const KeySpec& spec) {
   switch (spec.kind) {
     case ValueKind::table: return "a table";
-    case ValueKind::integer: return "an integer" + range_text(spec.range);
-    case ValueKind::number: return "a number" + range_text(spec.range);
+    case ValueKind::integer: return "an integer" + range_text(spec);
+    case ValueKind::number: return "a number" + range_text(spec);
     case ValueKind::string: return spec.choices.empty() ? "a string" : choices_text(spec.choices);
-    case ValueKind::vector3: return "an array of 3 numbers" + range_text(spec.range);
-    case ValueKind::integer_array: return "a non-empty array of integers" + range_text(spec.range);
+    case ValueKind::vector3: return "an array of 3 numbers" + range_text(spec);
+    case ValueKind::integer_array: return "a non-empty array of integers" + range_text(spec);
     case ValueKind::string_array:
       return spec.choices.empty() ? "a non-empty array of strings"
                                   : "a non-empty array of strings, each " + choices_text(spec.choices);
@@ -157,20 +178,25 @@ std::string describe_expected(const KeySpec& spec) {
   return "a value";
 }
 
-bool in_range(const KeySpec& spec, double x) {
-  switch (spec.range) {
-    case Range::any: return true;
-    case Range::positive: return x > 0;
-    case Range::negative: return x < 0;
-    case Range::non_negative: return x >= 0;
-    case Range::above_one: return x > 1;
-    case Range::at_least_one: return x >= 1;
-  }
-  return true;
-}
+bool in_range(const KeySpec& spec, double x) { return spec.rule == nullptr || spec.rule->holds(x); }
 
 bool is_choice(const KeySpec& spec, std::string_view s) {
   return spec.choices.empty() || std::find(spec.choices.begin(), spec.choices.end(), s) != spec.choices.end();
+}
+
+std::string choice_hint(const KeySpec& spec, std::string_view value) {
+  std::string_view best;
+  std::size_t best_distance = std::numeric_limits<std::size_t>::max();
+  if (value.size() > 64) return {};
+  for (const std::string_view c : spec.choices) {
+    const std::size_t d = edit_distance(value, c);
+    if (d < best_distance) {
+      best = c;
+      best_distance = d;
+    }
+  }
+  if (best.empty() || best_distance > tolerance(value)) return {};
+  return "did you mean \"" + std::string(best) + "\"?";
 }
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {

@@ -1,8 +1,11 @@
 #pragma once
 /// @file
-/// Every key a scenario file may hold (CONTRACT.md, "Scenario file"), with its type and the range
-/// a single value must lie in. Checks that involve several keys (γ > ρu, the trim each mode needs,
-/// output_step ≤ duration, …) live in scenario.cpp. This header does not need toml++.
+/// Every key a scenario file may hold (docs/scenario-format.md), with its type and, for a number,
+/// the rule a single value must obey. The rules are the library's own (validate_mass,
+/// validate_weight, sim::is_positive_time, …): the schema names them, it does not restate them.
+/// Checks that involve several keys (γ > ρu, the trim each mode needs, output_step ≤ duration, …)
+/// are the library's too; scenario.cpp maps their statuses to keys. This header does not need
+/// toml++.
 
 #include <optional>
 #include <string>
@@ -23,27 +26,24 @@ enum class ValueKind {
   scalar_array,   ///< an array of values of the key that `sweep.parameter` names
 };
 
-/// The range a single number must lie in (every number must also be finite).
-enum class Range {
-  any,           ///< any finite value
-  positive,      ///< > 0
-  negative,      ///< < 0 (min_energy's β: λmax ≤ β < 0 is what certifies the design)
-  non_negative,  ///< ≥ 0
-  above_one,     ///< > 1 (margins: the bounds are strict inequalities)
-  at_least_one,  ///< ≥ 1
+/// A rule a single number must obey: the function that decides it (from the library that owns the
+/// rule) and how messages say it ("> 0").
+struct NumberRule {
+  const char* text;         ///< e.g. "> 0"; appended to "a number"
+  bool (*holds)(double x);  ///< x is finite when asked
 };
 
 /// One scenario key.
 struct KeySpec {
   std::string_view path;  ///< dotted path, e.g. "controller.gamma"
   ValueKind kind;
-  Range range = Range::any;
+  const NumberRule* rule = nullptr;  ///< numbers (and the elements of number arrays); nullptr: any finite value
   std::vector<std::string_view> choices;  ///< allowed strings (string / string_array kinds)
   bool sweepable = false;                 ///< may be named by sweep.parameter
   bool vehicle_file = false;              ///< may appear in a vehicle file's [vehicle] table
 };
 
-/// All keys, tables included, in the order of CONTRACT.md.
+/// All keys, tables included, in the order of docs/scenario-format.md.
 [[nodiscard]] const std::vector<KeySpec>& scenario_keys();
 
 /// The key at `path`, or nullptr.
@@ -52,11 +52,15 @@ struct KeySpec {
 /// "a number > 0", "one of \"adams\", \"bdf\", \"rk4_hold\"", "an array of 3 numbers", ...
 [[nodiscard]] std::string describe_expected(const KeySpec& spec);
 
-/// Whether x satisfies the spec's range (x is assumed finite).
+/// Whether x obeys the spec's rule (x is assumed finite).
 [[nodiscard]] bool in_range(const KeySpec& spec, double x);
 
 /// Whether s is one of the spec's choices (true when it has none).
 [[nodiscard]] bool is_choice(const KeySpec& spec, std::string_view s);
+
+/// A hint for a string that is not one of the spec's choices: "did you mean \"bounds\"?" when
+/// one is close, else empty.
+[[nodiscard]] std::string choice_hint(const KeySpec& spec, std::string_view value);
 
 /// Optimal-string-alignment edit distance (insertions, deletions, substitutions, transpositions).
 [[nodiscard]] std::size_t edit_distance(std::string_view a, std::string_view b);

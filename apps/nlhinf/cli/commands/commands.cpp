@@ -7,6 +7,7 @@
 #include "cli/commands/design.hpp"
 #include "cli/commands/linearize.hpp"
 #include "cli/commands/run.hpp"
+#include "cli/commands/sweep.hpp"
 #include "cli/output.hpp"
 #include "cli/scenario.hpp"
 
@@ -15,10 +16,10 @@ namespace {
 
 Scenario load(const CommandOptions& o) { return load_scenario(o.scenario, parsed_overrides(o)); }
 
-void write_table(const CommandOptions& o, CsvTable table) {
+void write_table(const CommandOptions& o, UnitSystem units, const CsvTable& table) {
   // Metadata first; the table arrives without comments.
   CsvTable out(table.columns());
-  add_standard_metadata(out, o.scenario, o.sets);
+  add_standard_metadata(out, o.scenario, o.sets, units);
   for (const auto& row : table.rows()) out.add_row(row);
   write_output(o.output, out.str());
 }
@@ -33,14 +34,17 @@ std::vector<Override> parsed_overrides(const CommandOptions& options) {
 }
 
 void run_check(const CommandOptions& options) {
-  (void)load(options);
+  const std::vector<Override> overrides = parsed_overrides(options);
+  const Scenario scenario = load_scenario(options.scenario, overrides);
+  // What `sweep` would refuse, refused here too: every point of the [sweep] table.
+  if (scenario.sweep) (void)load_sweep_points(options.scenario, overrides, scenario);
   write_output("-", "ok\n");
 }
 
 void run_design(const CommandOptions& options, std::ostream& warnings) {
   const Scenario scenario = load(options);
   const DesignRow row = compute_design(scenario);
-  write_table(options, design_table(row));
+  write_table(options, scenario.units, design_table(row));
   const std::string warning = design_warning(row);
   if (!warning.empty()) warnings << "warning: " << warning << '\n';
 }
@@ -56,7 +60,7 @@ void run_run(const CommandOptions& options, unsigned jobs, std::ostream& summary
 
 void run_linearize(const CommandOptions& options) {
   const Scenario scenario = load(options);
-  write_table(options, linearize_table(scenario));
+  write_table(options, scenario.units, linearize_table(scenario));
 }
 
 }  // namespace nlhinf::cli

@@ -3,9 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include <nlhinf/control/hover.hpp>
-#include <nlhinf/control/velocity_attitude.hpp>
-#include <nlhinf/control/velocity_body_rate.hpp>
+#include <nlhinf/control/modes.hpp>
 #include <nlhinf/core/normalization.hpp>
 #include <nlhinf/design.hpp>
 
@@ -14,116 +12,42 @@
 namespace nlhinf::cli {
 namespace {
 
-/// The vehicle and trim of one unit system (physical, or normalized by Sec. VII.B).
-struct Problem {
-  MassPropertiesd body;
-  Trim<double> trim;
-};
-
-template <class T>
-const T& checked(const Result<T>& r) {
-  // The scenario was validated, so the core only refuses what validation missed: a bug.
-  if (!r.ok())
-    throw Error(ExitCode::failure, std::string("internal error: the core refused the design: ") + describe(r.status));
-  return r.value;
+/// The vehicle and trim of one unit system (physical, or normalized by Sec. VII.B) as a design
+/// problem of the scenario's mode.
+DesignProblem problem_of(const Scenario& s, const MassPropertiesd& body, const Trim<double>& trim) {
+  return DesignProblem{s.controller.mode, body, trim, s.controller.weights};
 }
 
-/// λmax of the mode's certificate matrix.
-double certificate_lambda_max(Mode mode, const Problem& p, const DesignWeightsd& w, const ControlGains<double>& g) {
-  switch (mode) {
-    case Mode::velocity_body_rate:  // M of Eq. (28)
-      return checked(VelocityBodyRateModed::create(p.body, p.trim, w, g)).certificate().lambda_max;
-    case Mode::velocity_attitude:  // A of Eq. (42)
-      return checked(VelocityAttitudeModed::create(p.body, p.trim, w, g)).certificate().lambda_max;
-    case Mode::hover:  // Eq. (42) with Σ0 = 0: both hover loops (9×9)
-      return checked(HoverModed::create(p.body, w, g)).certificate().lambda_max;
-    case Mode::hover_velocity_only:  // the velocity loop alone (3×3, A11 of Eq. 42)
-      return checked(HoverVelocityLoop<double>::create(p.body, w, g)).certificate().lambda_max;
-    case Mode::open_loop: break;
-  }
-  throw Error(ExitCode::failure, "internal error: no certificate for mode open_loop");
+/// λmax of the mode's certificate; the scenario was validated, so a refusal is a bug.
+double lambda_max_of(const DesignProblem& p, const ControlGains<double>& g) {
+  const double lambda = certificate_lambda_max(p, g);
+  const auto mode = visit_mode(p.mode, [&](auto tag) {
+    using M = typename decltype(tag)::template type<double>;
+    return M::create(p.body, p.trim, p.weights, g).status();
+  });
+  if (mode != Status::ok)
+    throw Error(ExitCode::failure, std::string("internal error: the core refused the design: ") + describe(mode));
+  return lambda;
 }
 
-/// The analytic bounds of the mode in problem p; Cω's at the given Cσ and Cωε.
-struct Bounds {
-  std::optional<double> c_sigma, c_omega, c_omega_eps;
-};
+const char* const kGainNames[3] = {"C_sigma", "C_omega", "C_omega_eps"};
 
-Bounds analytic_bounds(Mode mode, const Problem& p, const DesignWeightsd& w, double c_sigma, double c_omega_eps) {
-  Bounds b;
-  switch (mode) {
-    case Mode::velocity_body_rate:  // Eq. (30)
-      b.c_sigma = VelocityBodyRateModed::c_sigma_bound(p.body, w);
-      b.c_omega = VelocityBodyRateModed::c_omega_bound(p.body, p.trim, w, c_sigma);
-      break;
-    case Mode::velocity_attitude:  // Eq. (43)
-      b.c_sigma = VelocityAttitudeModed::c_sigma_bound(p.body, w);
-      b.c_omega_eps = VelocityAttitudeModed::c_omega_eps_bound(w);
-      b.c_omega = VelocityAttitudeModed::c_omega_bound(p.body, p.trim, w, c_sigma, c_omega_eps);
-      break;
-    case Mode::hover:  // Eq. (53) and Eq. (49) corrected (ERRATA 4)
-      b.c_sigma = HoverVelocityLoop<double>::c_sigma_bound(p.body, w);
-      b.c_omega_eps = HoverAttitudeLoop<double>::c_omega_eps_bound(w);
-      b.c_omega = HoverAttitudeLoop<double>::c_omega_bound(p.body, w, c_omega_eps);
-      break;
-    case Mode::hover_velocity_only:  // Eq. (53)
-      b.c_sigma = HoverVelocityLoop<double>::c_sigma_bound(p.body, w);
-      break;
-    case Mode::open_loop: break;
-  }
-  return b;
-}
-
-/// margin × bound, or exit 4 when the bound leaves no positive finite gain.
-double scaled_bound(const std::optional<double>& bound, double margin, const char* gain, const Scenario& s) {
-  const double value = margin * *bound;
-  if (!std::isfinite(value) || !(value > 0))
-    throw Error(ExitCode::design_infeasible, s.where("controller.design").str() + ": controller.design: no " + gain +
-                                                 " satisfies its analytic bound (bound = " + format_number(*bound) +
-                                                 ")");
-  return value;
-}
-
-/// design = "bounds": Cσ first, then Cωε, then Cω at those values.
-ControlGains<double> bounds_design(const Scenario& s, const Problem& p) {
-  const Mode mode = s.controller.mode;
-  const DesignWeightsd& w = s.controller.weights;
-  const double margin = *s.controller.margin;
-  const GainUse use = gains_used_by(mode);
-  ControlGains<double> g;
-  const Bounds first = analytic_bounds(mode, p, w, 0, 0);
-  g.c_sigma = scaled_bound(first.c_sigma, margin, "C_sigma", s);
-  if (use.c_omega_eps) g.c_omega_eps = scaled_bound(first.c_omega_eps, margin, "C_omega_eps", s);
-  if (use.c_omega) {
-    const Bounds at = analytic_bounds(mode, p, w, g.c_sigma, g.c_omega_eps);
-    g.c_omega = scaled_bound(at.c_omega, margin, "C_omega", s);
+/// design = "bounds": margin × the analytic bounds in order; exit 4 when one leaves no positive
+/// finite gain.
+ControlGains<double> bounds_design(const Scenario& s, const DesignProblem& p) {
+  const ControlGains<double> g = scaled_bounds(p, *s.controller.margin);
+  const ControlGains<double> bound = analytic_bounds(p, g);
+  const GainSet used = gains_used_by(p.mode);
+  for (const int i : {0, 2, 1}) {  // the order of Sec. VII.D.1
+    if (!used.uses(i) || (std::isfinite(g[i]) && g[i] > 0)) continue;
+    throw Error(ExitCode::design_infeasible, s.where("controller.design").str() + ": controller.design: no " +
+                                                 kGainNames[i] + " satisfies its analytic bound (bound = " +
+                                                 format_number(bound[i]) + ")");
   }
   return g;
 }
 
 std::optional<double> if_used(bool used, double x) { return used ? std::optional<double>(x) : std::nullopt; }
-
-const char* certificate_equation(Mode mode) {
-  switch (mode) {
-    case Mode::velocity_body_rate: return "M of Eq. (28)";
-    case Mode::velocity_attitude: return "A of Eq. (42)";
-    case Mode::hover: return "A of Eq. (42) with Sigma0 = 0";
-    case Mode::hover_velocity_only: return "A11 of Eq. (42)";
-    case Mode::open_loop: break;
-  }
-  return "the certificate";
-}
-
-DesignMode design_mode_of(Mode mode) {
-  switch (mode) {
-    case Mode::velocity_body_rate: return DesignMode::velocity_body_rate;
-    case Mode::velocity_attitude: return DesignMode::velocity_attitude;
-    case Mode::hover: return DesignMode::hover;
-    case Mode::hover_velocity_only: return DesignMode::hover_velocity_only;
-    case Mode::open_loop: break;
-  }
-  throw Error(ExitCode::failure, "internal error: mode open_loop has no design problem");
-}
 
 /// Six significant digits, for messages (the CSV has the exact values).
 std::string short_number(double x) {
@@ -132,7 +56,7 @@ std::string short_number(double x) {
   return buffer;
 }
 
-const char* const kGainNames[3] = {"c_sigma_bar", "c_omega_bar", "c_omega_eps_bar"};
+const char* const kBarredNames[3] = {"c_sigma_bar", "c_omega_bar", "c_omega_eps_bar"};
 
 /// "FILE:LINE:COL: KEY: " — or "--set KEY: " for a value from the command line (as the loader
 /// writes its diagnostics).
@@ -143,21 +67,20 @@ std::string located(const Scenario& s, const std::string& key) {
 }
 
 /// "c_sigma_bar = 1.2, c_omega_bar = 3.4" for the gains the mode uses.
-std::string gains_text(DesignMode mode, const ControlGains<double>& g) {
+std::string gains_text(ModeId mode, const ControlGains<double>& g) {
   const DecisionVector d = decision_of(mode, g);
   std::string out;
   for (int i = 0; i < decision_size(mode); ++i) {
     if (i > 0) out += ", ";
-    out += std::string(kGainNames[i]) + " = " + short_number(d.p[i]);
+    out += std::string(kBarredNames[i]) + " = " + short_number(d.p[i]);
   }
   return out;
 }
 
 /// design = "min_energy" / "max_convergence": nlhinf::design in the normalized problem. Fills
 /// `infeasible` with the exit-4 message when the request cannot be met.
-DesignResult optimized_design(const Scenario& s, const Problem& normalized, std::vector<std::string>& infeasible) {
+DesignResult optimized_design(const Scenario& s, const DesignProblem& problem, std::vector<std::string>& infeasible) {
   const ControllerSpec& c = s.controller;
-  const DesignProblem problem{design_mode_of(c.mode), normalized.body, normalized.trim, c.weights};
   const bool min_energy = c.design == DesignMethod::min_energy;
   if (min_energy && !(*c.beta < 0))
     throw ScenarioError({Diagnostic{s.where("controller.beta"),
@@ -179,7 +102,7 @@ DesignResult optimized_design(const Scenario& s, const Problem& normalized, std:
       throw Error(ExitCode::numerical_failure, located(s, "controller.design") + describe(r.status) +
                                                    " (nlopt_result " + std::to_string(r.nlopt_result) + ")");
   }
-  const std::string equation = certificate_equation(c.mode);
+  const std::string equation = mode_info(c.mode).certificate_name;
   const std::string best = gains_text(problem.mode, r.gains_bar);
   if (min_energy) {
     infeasible.push_back(located(s, "controller.beta") + "no normalized gains up to " + short_number(options.max_gain) +
@@ -195,7 +118,7 @@ DesignResult optimized_design(const Scenario& s, const Problem& normalized, std:
                        short_number(r.lambda_max_bar) + ", at " + best;
     std::string floor;
     for (int i = 0; i < decision_size(problem.mode); ++i)
-      if (r.at_floor[i]) floor += (floor.empty() ? "" : ", ") + std::string(kGainNames[i]);
+      if (r.at_floor[i]) floor += (floor.empty() ? "" : ", ") + std::string(kBarredNames[i]);
     if (!floor.empty()) line += " (an infimum, approached as " + floor + " -> 0)";
     // The least J with λ̄max ≤ 0: min_energy at β = 0.
     const DesignResult threshold = design_min_energy(problem, 0.0, options);
@@ -220,16 +143,20 @@ const std::vector<std::string>& design_columns() {
 
 DesignRow compute_design(const Scenario& s) {
   const ControllerSpec& c = s.controller;
-  if (c.mode == Mode::open_loop)
+  if (!has_certificate(c.mode)) {
+    std::string modes;
+    for (std::size_t i = 0; i < ModeId::count(); ++i)
+      if (has_certificate(ModeId::at(i))) modes += (modes.empty() ? "" : ", ") + std::string(ModeId::at(i).name());
     throw ScenarioError({Diagnostic{s.where("controller.mode"), "controller.mode",
-                                    "mode open_loop has no gains to design (choose velocity_body_rate, "
-                                    "velocity_attitude, hover or hover_velocity_only)"}});
+                                    "mode " + std::string(c.mode.name()) + " has no gains to design (" +
+                                        describe(Status::mode_without_certificate) + "; choose " + modes + ")"}});
+  }
   const Normalizationd& n = s.normalization;
-  const Problem physical{s.vehicle.body, s.trim.trim};
-  const Problem normalized{n.normalize(s.vehicle.body), n.normalize(s.trim.trim)};  // m̄ = 1, Ī_M, Σ̄0, Ω̄0
+  const DesignProblem physical = problem_of(s, s.vehicle.body, s.trim.trim);
+  const DesignProblem normalized = problem_of(s, n.normalize(s.vehicle.body), n.normalize(s.trim.trim));
   const bool optimizing = c.design == DesignMethod::min_energy || c.design == DesignMethod::max_convergence;
   const bool in_normalized = c.gains == GainUnits::normalized || optimizing;  // optimizing designs are normalized
-  const GainUse use = gains_used_by(c.mode);
+  const GainSet use = gains_used_by(c.mode);
 
   ControlGains<double> design_gains;  // in the units of `gains` (normalized for the optimizing designs)
   std::optional<DesignResult> optimized;
@@ -262,18 +189,14 @@ DesignRow compute_design(const Scenario& s) {
   row.c_omega_eps = if_used(use.c_omega_eps, phys.c_omega_eps);
   row.c_eta = if_used(use.c_omega_eps, attitude_gain_eta(phys, c.weights));
 
-  const Bounds bounds = analytic_bounds(c.mode, normalized, c.weights, barred.c_sigma, barred.c_omega_eps);
-  row.bound_c_sigma_bar = bounds.c_sigma;
-  row.bound_c_omega_bar = bounds.c_omega;
-  row.bound_c_omega_eps_bar = bounds.c_omega_eps;
+  const ControlGains<double> bounds = analytic_bounds(normalized, barred);
+  row.bound_c_sigma_bar = if_used(use.c_sigma, bounds.c_sigma);
+  row.bound_c_omega_bar = if_used(use.c_omega, bounds.c_omega);
+  row.bound_c_omega_eps_bar = if_used(use.c_omega_eps, bounds.c_omega_eps);
 
-  row.lambda_max = certificate_lambda_max(c.mode, physical, c.weights, phys);
-  row.lambda_max_bar = certificate_lambda_max(c.mode, normalized, c.weights, barred);
-  double sum = 0;
-  if (use.c_sigma) sum += barred.c_sigma * barred.c_sigma;
-  if (use.c_omega) sum += barred.c_omega * barred.c_omega;
-  if (use.c_omega_eps) sum += barred.c_omega_eps * barred.c_omega_eps;
-  row.J = std::sqrt(sum);
+  row.lambda_max = lambda_max_of(physical, phys);
+  row.lambda_max_bar = lambda_max_of(normalized, barred);
+  row.J = gain_energy(c.mode, barred);
   row.feasible = row.lambda_max_design_units() < 0;  // false for NaN
   if (optimized) {
     row.lambda_max_bar = optimized->lambda_max_bar;  // the same mode-class value, as certified
@@ -287,7 +210,7 @@ DesignRow compute_design(const Scenario& s) {
 CsvTable design_table(const DesignRow& r) {
   CsvTable table(design_columns());
   const DesignWeightsd& w = r.weights;
-  table.add_row({std::string(name_of(r.mode)),
+  table.add_row({std::string(r.mode.name()),
                  std::string(name_of(r.design)),
                  format_number(w.gamma),
                  format_number(w.rho_sigma),
@@ -318,7 +241,7 @@ std::string design_warning(const DesignRow& r) {
   const bool in_normalized = r.gains == GainUnits::normalized;
   return std::string("the certificate is not negative definite: ") +
          (in_normalized ? "lambda_max_bar = " : "lambda_max = ") + format_number(r.lambda_max_design_units()) +
-         " >= 0 (" + certificate_equation(r.mode) + ", " + (in_normalized ? "normalized" : "physical") +
+         " >= 0 (" + mode_info(r.mode).certificate_name + ", " + (in_normalized ? "normalized" : "physical") +
          " units), so these gains do not guarantee the L2-gain bound gamma (feasible = 0)";
 }
 

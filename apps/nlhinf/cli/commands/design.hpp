@@ -1,40 +1,30 @@
 #pragma once
 /// @file
-/// `nlhinf design`: the gains of a scenario, their analytic bounds and the certificate λmax.
+/// `nlhinf design`: the gains of a scenario, their analytic bounds and the certificate λmax
+/// (docs/gain-design.md; the CSV columns are in docs/csv-format.md).
 ///
-/// Semantics (CONTRACT.md "design" columns; fixed with the lead):
 /// - design = "given": the gains come from the scenario, in the units `controller.gains` names
 ///   ("normalized" = barred, Sec. VII.B; "physical"). Infeasible gains are still reported (it
 ///   is an analysis): the row says feasible = 0 and the command warns on stderr.
-/// - design = "bounds": each gain = margin × its analytic bound, evaluated in the problem of
-///   `controller.gains` (the normalized vehicle and trim, or the physical ones), in the order Cσ,
-///   then Cωε, then Cω at those values: Eq. (30) for velocity_body_rate, Eq. (43) for
-///   velocity_attitude, Eqs. (49), (53) for hover, Eq. (53) for hover_velocity_only.
+/// - design = "bounds": each gain = margin × its analytic bound (nlhinf::scaled_bounds), evaluated
+///   in the problem of `controller.gains` (the normalized vehicle and trim, or the physical ones).
 /// - Barred ↔ physical gains by Eq. (58) (Normalization); c_eta by Eq. (41) in each system.
 /// - bound_c_* columns: the analytic bounds in the NORMALIZED problem, bound_c_omega_bar at the
 ///   design's C̄σ (and C̄ωε): +inf (`inf`) when C̄σ does not satisfy its own bound.
-/// - lambda_max / lambda_max_bar: λmax of the mode's certificate (Eq. 28; Eq. 42; Eq. 42 with
-///   Σ0 = 0 for hover; A11 of Eq. 42 for hover_velocity_only) in the physical / normalized problem.
-/// - J = Euclidean norm of the barred gains the mode uses; feasible = 1 when λmax < 0 in the units
-///   of `controller.gains`.
-/// - design = "min_energy" / "max_convergence" (Sec. VII.D.2-3, nlhinf::design, docs/gain-design.md):
-///   always in the NORMALIZED problem, as the paper's J, β and I are normalized — `controller.gains`
-///   names the units of c_* inputs, which these designs do not read. min_energy minimizes J subject
-///   to λ̄max ≤ β (β = controller.beta, which must be < 0: exit 3 otherwise); max_convergence
-///   minimizes λ̄max subject to J = controller.energy. lambda_max_bar is the optimized λ̄max
-///   (recomputed by the mode class), feasible = 1 iff λ̄max < 0 and the target (λ̄max ≤ β within a
-///   relative 1e-9, or J = energy) holds. The physical gains follow by Eq. (58) as for the others.
-/// - An optimizing design that cannot meet its request (feasible = 0: J = energy too small for
-///   λ̄max < 0, or β below every λ̄max reachable with normalized gains ≤ 1e8) still delivers its
-///   best point: the row is written (stdout or -o) like any other, then the command exits 4 with
-///   a message naming the key, what was asked and the best value reachable. Scripts get the best
-///   point and a non-zero status.
+/// - lambda_max / lambda_max_bar: λmax of the mode's certificate (ModeProperties::certificate_name)
+///   in the physical / normalized problem. J = Euclidean norm of the barred gains the mode uses;
+///   feasible = 1 when λmax < 0 in the units of `controller.gains`.
+/// - design = "min_energy" / "max_convergence" (Sec. VII.D.2-3): always in the NORMALIZED problem,
+///   as the paper's J, β and I are normalized. An optimizing design that cannot meet its request
+///   still delivers its best point: the row is written, then the command exits 4 with a message
+///   naming the key, what was asked and the best value reachable.
 /// - Columns a mode does not use are empty.
 
 #include <optional>
 #include <string>
 #include <vector>
 
+#include <nlhinf/control/modes.hpp>
 #include <nlhinf/core/gains.hpp>
 #include <nlhinf/core/weights.hpp>
 
@@ -45,7 +35,7 @@ namespace nlhinf::cli {
 
 /// One row of the `design` CSV. Optional fields are empty where the mode does not use them.
 struct DesignRow {
-  Mode mode = Mode::velocity_body_rate;
+  ModeId mode = ModeId::of<VelocityBodyRateMode>();
   DesignMethod design = DesignMethod::given;
   GainUnits gains = GainUnits::normalized;
   nlhinf::DesignWeightsd weights;
@@ -66,7 +56,7 @@ struct DesignRow {
   }
 };
 
-/// The CONTRACT.md column names of the `design` CSV, in order.
+/// The column names of the `design` CSV, in order (docs/csv-format.md).
 [[nodiscard]] const std::vector<std::string>& design_columns();
 
 /// Designs (or analyses) the scenario's gains. Throws ScenarioError for open_loop or a
@@ -81,7 +71,7 @@ struct DesignRow {
 /// The warning printed when the certificate is not negative definite, or empty when it is.
 /// For a row with `infeasible` set it throws Error(design_infeasible) with those lines instead:
 /// `nlhinf design` calls it after writing the row, which is how exit 4 still delivers the best
-/// point (CONTRACT.md: exit 4 = design infeasible).
+/// point (docs/cli.md: exit 4 = design infeasible).
 [[nodiscard]] std::string design_warning(const DesignRow& row);
 
 }  // namespace nlhinf::cli

@@ -1,83 +1,119 @@
 #pragma once
 /// @file
-/// `nlhinf run`: closed-loop simulation of a scenario (docs/simulation.md) — the `run` CSV of
-/// CONTRACT.md and the metrics of the summary.
+/// `nlhinf run`: closed-loop simulation of a scenario (docs/simulation.md) — the `run` CSV
+/// (docs/csv-format.md) and the metrics of the summary.
 ///
-/// Semantics (fixed with the lead):
-/// - Gains are those `nlhinf design` prints for the scenario (compute_design), in physical units;
-///   the simulation runs in physical units; metrics that only mean something normalized (the L2
-///   gain, ERRATA 14) are computed in the normalized units of Sec. VII.B.
-/// - Laws: velocity_body_rate Eq. (31), velocity_attitude Eq. (45), hover Eqs. (48) + (52),
-///   hover_velocity_only Eq. (52) with u_ω = 0 (Fig. 7), open_loop u = 0.
+/// - The mode's law runs with exactly the gains `nlhinf design` prints (compute_design), in
+///   physical units; metrics that only mean something normalized (the L2 gain, ERRATA 14) are
+///   computed in the normalized units of Sec. VII.B (sim::Metrics).
 /// - Disturbance: gust.model = "none": d = 0; "dryden": Eq. (56) from the Dryden gust velocities
-///   (V_t = |Σ0|, b = vehicle.span, σ_w = gust.intensity or Eq. (55) from gust.scale_length);
+///   (V_t = |Σ0|, b = vehicle.span, σ_w = gust.intensity or Eq. 55 from gust.scale_length);
 ///   "gauss_markov": the six Gauss–Markov processes are the body-axis force and moment directly.
 /// - With a gust and a controller, the open-loop twin (u = 0) is simulated under the SAME gust
 ///   realization (seed gust.seed, run 0) for l2_gain_open and rms_h1_open.
-/// - Defaults: see `resolve` in run.cpp and docs/simulation.md ("Scenario keys").
+/// - Defaults: cli/settings.hpp (static) and choose_integrator in run_loop.hpp (from the loop).
+/// Everything a run resolved is in RunResult as values; text is made from it only where output is
+/// written (cli/commands/run_report.hpp).
 
+#include <cstdint>
 #include <iosfwd>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <nlhinf/control/sampled_controller.hpp>
+#include <nlhinf/sim/metrics.hpp>
+#include <nlhinf/sim/options.hpp>
+#include <nlhinf/sim/sampled_loop.hpp>
 
 #include "cli/commands/design.hpp"
 #include "cli/scenario.hpp"
 
 namespace nlhinf::cli {
 
-/// Metrics of one integration (closed loop, or its open-loop twin).
-struct RunMetrics {
-  double rms_h1 = 0;      ///< sqrt(∫h1² dt / T), physical
-  double rms_h1_bar = 0;  ///< sqrt(∫h̄1² dt̄ / T̄), normalized
-  double l2_gain = 0;  ///< sqrt(∫z̄ᵀz̄ dt̄ / ∫d̄ᵀd̄ dt̄), normalized (ERRATA 14); NaN when ∫d̄ᵀd̄ = 0
-  double z_energy = 0;              ///< ∫z̄ᵀz̄ dt̄, z̄ = [h̄1; ρu ū]
-  double d_energy = 0;              ///< ∫d̄ᵀd̄ dt̄
-  double peak_h1 = 0;               ///< max of h1 over the output times, physical
-  double peak_h1_bar = 0;           ///< the same, normalized
-  double final_sigma = 0;           ///< ‖σ(T)‖
-  double final_omega = 0;           ///< ‖ω(T)‖
-  double final_attitude_deg = 0;    ///< D(T) = 2 arccos|η| in degrees (NaN without attitude state)
-  double final_lyapunov = 0;        ///< E(x(T)), physical (NaN without a Lyapunov function)
-  double max_quaternion_drift = 0;  ///< max over the output times of |‖q‖ − 1|
-};
-
 /// Integrator counters of one integration.
 struct RunStatistics {
   long steps = 0;
   long rhs_evaluations = 0;
   long jacobian_rhs_evaluations = 0;
-  long holds = 0;
+  long segments = 0;
   long restarts = 0;
   double wall_seconds = 0;  ///< never written to the CSV
 };
 
-/// The sampled-data controller's counts over a run (controller.sample_rate given).
+/// Why an integration runs with the integrator it has (choose_integrator, run_loop.hpp).
+enum class IntegratorReason {
+  given,           ///< simulation.method names it
+  gust_default,    ///< with a gust, from the trim, the continuous law: exponential_rk4_gust
+  away_from_trim,  ///< with a gust, started away from the trim: rk4_hold (the exponential methods linearize at it)
+  sampled,         ///< with a gust and a sampled-data controller: rk4_hold (the exponential methods cannot)
+  twin,            ///< the open-loop twin of a defaulted gust run: rk4_hold (not stiff, drifts from the trim)
+  non_stiff,       ///< no gust, the loop's stiffness ρ·T at or below kStiffnessLimit: adams
+  stiff,           ///< no gust, ρ·T above kStiffnessLimit: bdf
+};
+
+/// The integrator of one integration, as resolved.
+struct IntegratorChoice {
+  sim::Method method = sim::Method::adams;
+  IntegratorReason reason = IntegratorReason::given;
+  int substeps = 0;                ///< fixed-step methods: steps per segment
+  bool substeps_chosen = false;    ///< rk4_hold's substeps from the loop's stiffness (not given)
+  double spectral_radius = 0;      ///< ρ of the loop's Jacobian at x(0) (1/s), when a rule used it (else NaN)
+  double segment = 0;              ///< the hold (s): the noise hold, or the output step without noise
+  double sample_rate = 0;          ///< > 0: segments are cut at the controller's samples (Hz)
+  sim::CvodeOptions cvode;         ///< CVODE's settings (adams, bdf) and the step budget (all)
+};
+
+/// The disturbance, as resolved.
+struct DisturbanceSettings {
+  GustModel model = GustModel::none;
+  double sample_time = 0;  ///< noise hold (s)
+  std::uint64_t seed = 0;
+  // dryden
+  double scale_length = 0;           ///< L_w
+  double intensity = 0;              ///< σ_w
+  bool intensity_from_eq55 = false;  ///< σ_w by Eq. (55) (gust.intensity not given)
+  double airspeed = 0;               ///< V_t = |Σ0|
+  double span = 0;                   ///< b
+  // gauss_markov
+  Vector6<double> rms = Vector6<double>::Zero();  ///< [force; moment] rms
+  double correlation_time = 0;
+};
+
+/// The controller, as run.
+struct ControllerSettings {
+  bool sampled = false;     ///< the sampled-data controller (else the continuous law)
+  double sample_rate = 0;   ///< f_s (Hz)
+  SaturationLimitsd limits;  ///< +∞ where unlimited
+};
+
+/// The sampled-data controller's counts over a run.
 struct SampledRunStatistics {
-  double sample_rate = 0;  ///< f_s (Hz)
-  long samples = 0;        ///< controller updates, t_k = k/f_s in [0, T]
-  long saturated = 0;      ///< updates with at least one axis clamped to controller.limits
-  long rejected = 0;       ///< updates whose measurement was rejected (non-finite)
+  long samples = 0;    ///< controller updates, t_k = k/f_s in [0, T]
+  long saturated = 0;  ///< updates with at least one axis clamped to controller.limits
+  long rejected = 0;   ///< updates whose measurement was rejected (non-finite)
 };
 
 /// What `run` computed.
 struct RunResult {
   std::string csv;       ///< the whole `run` CSV, metadata lines included
   std::size_t rows = 0;  ///< data rows
-  RunMetrics metrics;    ///< the closed loop (or the open loop of mode open_loop)
-  RunStatistics statistics;
-  std::optional<RunMetrics> open_loop;  ///< the open-loop twin under the same gusts
-  std::optional<RunStatistics> open_loop_statistics;
-  std::string integrator;       ///< e.g. "rk4_hold, 18 substeps per 0.01 s hold"
-  std::string twin_integrator;  ///< the open-loop twin's (its own default substeps)
-  std::string disturbance;      ///< e.g. "dryden, L_w = 1750 ft, sigma_w = 21 ft/s (Eq. 55), seed 1"
+  UnitSystem units = UnitSystem::imperial;
   double duration = 0;
-  double csv_seconds = 0;                       ///< wall time of formatting the CSV rows (part of the closed loop's)
-  double total_seconds = 0;                     ///< wall time of compute_run
-  std::vector<std::string> warnings;            ///< e.g. keys the mode ignores
-  std::optional<DesignRow> design;              ///< the gains simulated (empty for mode open_loop)
-  std::string controller;                       ///< "continuous law" or the sampled controller's rate and limits
-  std::optional<SampledRunStatistics> sampled;  ///< the sampled controller's counts (controller.sample_rate)
+  double output_step = 0;
+  sim::Metrics metrics;  ///< the closed loop (or the open loop of mode open_loop)
+  RunStatistics statistics;
+  IntegratorChoice integrator;
+  std::optional<sim::Metrics> open_loop;  ///< the open-loop twin under the same gusts
+  std::optional<RunStatistics> open_loop_statistics;
+  std::optional<IntegratorChoice> twin_integrator;
+  DisturbanceSettings disturbance;
+  ControllerSettings controller;
+  std::optional<SampledRunStatistics> sampled;  ///< the sampled controller's counts
+  std::optional<DesignRow> design;              ///< the gains simulated (empty for a mode without gains)
+  std::vector<std::string> warnings;
+  double csv_seconds = 0;    ///< wall time of formatting the CSV rows (part of the closed loop's)
+  double total_seconds = 0;  ///< wall time of compute_run
 };
 
 /// What compute_run should do besides the closed loop.
@@ -90,21 +126,17 @@ struct RunRequest {
   unsigned jobs = 1;
 };
 
-/// The CONTRACT.md column names of the `run` CSV, in order.
+/// The column names of the `run` CSV, in order (docs/csv-format.md).
 [[nodiscard]] const std::vector<std::string>& run_columns();
 
 /// Simulates the scenario (and its open-loop twin), and formats the CSV with the standard metadata
 /// lines (`overrides` are the --set texts, for `# set:` lines). Throws ScenarioError (exit 3) for
 /// a key `run` needs (simulation.duration), Error(numerical_failure) (exit 5) naming the time
 /// reached when an integrator fails, and what compute_design throws.
-/// `open_loop_twin = false` skips the twin (no l2_gain_open; for benchmarks).
-[[nodiscard]] RunResult compute_run(const Scenario& scenario, const std::vector<std::string>& overrides = {},
-                                    bool open_loop_twin = true);
-/// The same with every option of RunRequest.
 [[nodiscard]] RunResult compute_run(const Scenario& scenario, const std::vector<std::string>& overrides,
-                                    const RunRequest& request);
+                                    const RunRequest& request = {});
 
-/// The summary `run` prints on stderr: metrics, integrator statistics, wall time.
+/// The summary `run` prints on stderr: metrics (with units), integrator statistics, wall time.
 [[nodiscard]] std::string run_summary(const RunResult& result);
 
 }  // namespace nlhinf::cli

@@ -1,11 +1,11 @@
 #pragma once
 /// @file
-/// The machinery of `nlhinf run` shared by its translation units: the run's settings, the CSV rows,
-/// one integration with its metrics, and the templates that pick the loop type (law × gust model ×
-/// continuous or sampled controller) at run time. run.cpp resolves the scenario and calls
-/// run_mode(); each law's run_mode() lives in its own run_mode_*.cpp, so the 23 instantiations of
-/// sim::simulate compile in parallel instead of in one translation unit (it took 220 s in the
-/// ASan build, the longest step of CI).
+/// The machinery of `nlhinf run` shared by its translation units: the run's context, the CSV rows,
+/// one integration with its metrics, the rule that chooses an integrator, and the templates that
+/// build the loop (mode × gust model × continuous or sampled controller). run.cpp resolves the
+/// scenario and calls run_registered_mode(); the loops of each mode are instantiated in one of
+/// the kRunParts translation units generated from run_part.inc (apps/nlhinf/CMakeLists.txt), so
+/// the instantiations of sim::simulate compile in parallel — and a new mode needs no file here.
 
 #include <algorithm>
 #include <atomic>
@@ -23,36 +23,31 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <nlhinf/control/modes.hpp>
 #include <nlhinf/core/attitude.hpp>
-#include <nlhinf/gust/held_noise.hpp>
 #include <nlhinf/sim/closed_loop.hpp>
 #include <nlhinf/sim/gust_models.hpp>
+#include <nlhinf/sim/metrics.hpp>
 #include <nlhinf/sim/sampled_loop.hpp>
 #include <nlhinf/sim/simulate.hpp>
-#include <nlhinf/version.hpp>
 
 #include "cli/commands/run.hpp"
+#include "cli/commands/run_report.hpp"
 #include "cli/errors.hpp"
 #include "cli/number_format.hpp"
+#include "cli/settings.hpp"
 
 namespace nlhinf::cli::run_detail {
 
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-inline constexpr double kPi = 3.14159265358979323846;
 using Clock = std::chrono::steady_clock;
+
+/// The number of translation units the loops are instantiated in (run_part.inc).
+inline constexpr std::size_t kRunParts = 4;
 
 inline double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
-
-/// The run's settings with every default applied (docs/simulation.md, "Scenario keys").
-struct Settings {
-  sim::SimulationOptions options;
-  double sample_time = 0.01;      ///< gust.sample_time
-  std::uint64_t seed = 1;         ///< gust.seed
-  bool substeps_given = false;    ///< else chosen from the closed loop's stiffness (auto_substeps)
-  bool method_defaulted = false;  ///< the gust default (simulation.method not given): see run_loop
-};
 
 /// ∂f/∂x at x with the noise zero, by central differences (steps 1e-6 max(1, |x_i|)).
 template <class Loop>
@@ -79,33 +74,99 @@ inline double spectral_radius(const Eigen::MatrixXd& m) {
   return eigen.eigenvalues().cwiseAbs().maxCoeff();
 }
 
-/// rk4_hold's default substeps: k = max(4, ceil(Δt·ρ/0.7)), ρ the spectral radius of the closed
-/// loop's Jacobian at x(0) (central differences). The certified gains make the rate loop fast
-/// (F-16 bounds design: ρ ≈ 1.2e3 /s, so 18 substeps per 0.01 s hold); at least 4 keeps the RK4
-/// error of the Dryden filters themselves (poles up to πV/(3b) ≈ 17.5 /s) near 1e-9. Measured
-/// state error vs CVODE at rtol 1e-10: ≤ 1e-6 relative on σ and on ω (docs/simulation.md).
-template <class Loop>
-int auto_substeps(const Loop& loop, const typename Loop::State& x0, double hold) {
+// ---- the integrator rule (docs/simulation.md, "Integrators") ----------------------------------
+
+/// rk4_hold's substeps from the loop's stiffness: k = max(4, ceil(Δt·ρ/0.7)), ρ the spectral
+/// radius of the Jacobian at x(0). The certified gains make the rate loop fast (F-16 bounds
+/// design: ρ ≈ 1.2e3 /s, so 18 substeps per 0.01 s hold); at least 4 keeps the RK4 error of the
+/// Dryden filters themselves (poles up to πV/(3b) ≈ 17.5 /s) near 1e-9.
+inline int rk4_substeps(double segment, double radius) {
   constexpr int minimum = 4;
-  const double radius = spectral_radius(jacobian_at(loop, x0));
   if (!(radius >= 0)) return minimum;
-  const double k = std::ceil(hold * radius / 0.7);
+  const double k = std::ceil(segment * radius / 0.7);
   return k < minimum ? minimum : k > 100000 ? 100000 : static_cast<int>(k);
 }
+/// exponential_rk4_gust's default step: at most 0.005 s (2 steps per 0.01 s hold), which keeps the
+/// 60-s F-16 run within 1e-6 of CVODE at rtol 1e-10 in every block of the state.
+inline constexpr double kGustQuadratureStep = 0.005;
+/// A run without noise whose stiffness ρ·T (ρ the spectral radius of the Jacobian at x(0)) exceeds
+/// this is integrated with BDF, else with Adams: Adams' fixed-point iteration needs steps of about
+/// 1/ρ, i.e. about ρ·T steps, where BDF's are set by accuracy alone (measured: the 1.5 kg
+/// multirotor hover, ρ·T ≈ 1e5: 217 871 Adams steps, 523 BDF steps; the paper's printed F-16
+/// gains, ρ·T ≈ 94, Adams 1.6× faster than BDF).
+inline constexpr double kStiffnessLimit = 1000;
 
-/// Whether the default exponential_rk4_gust suits a run from x0: it linearizes about the trim, and
-/// its accuracy falls with the distance from it (measured, 10-s F-16 Dryden run vs CVODE at rtol
-/// 1e-10: σ within 2.2e-8 from the trim, 1.0e-5 from ω(0) = [0.3, −0.3, 0.3] rad/s, 7.8e-4 from 5
-/// rad/s, where rk4_hold stays within 7e-7). So it is the default only for runs that start at the
-/// trim, as the paper's gust scenarios do; any other start gets rk4_hold.
+/// The integrator of a run of `loop` from x0: simulation.method and .substeps when given, else the
+/// rules above (with a gust: exponential_rk4_gust from the trim with the continuous law, rk4_hold
+/// otherwise; without one: adams or bdf by the stiffness). `twin`: the open-loop twin of a gust
+/// run, rk4_hold when the closed loop's method was defaulted.
 template <class Loop>
-bool exponential_suits(const Loop& loop, const typename Loop::State& x0) {
-  const typename Loop::State reference =
-      loop.initial_state(Vector3<double>::Zero(), Vector3<double>::Zero(), identity_quaternion<double>());
-  return x0 == reference;
+IntegratorChoice choose_integrator(const RunSettings& settings, const Loop& loop, const typename Loop::State& x0,
+                                   bool twin) {
+  const sim::SimulationOptions& o = settings.options;
+  IntegratorChoice c;
+  c.cvode = o.cvode;
+  c.segment = o.hold > 0 ? o.hold : o.output_step;
+  c.spectral_radius = kNaN;
+  if constexpr (sim::detail::is_sampled_loop<Loop>::value) c.sample_rate = static_cast<double>(loop.sample_rate());
+  const auto radius = [&] {
+    if (std::isnan(c.spectral_radius)) c.spectral_radius = spectral_radius(jacobian_at(loop, x0));
+    return c.spectral_radius;
+  };
+  if (settings.method_given) {
+    c.method = o.method;
+    c.reason = IntegratorReason::given;
+  } else if (o.hold > 0) {
+    // The exponential methods linearize at the trim: only from it (the linear part of x0 at the
+    // trim state), with the continuous law, and not for the undamped twin.
+    const bool at_trim = x0.template head<Loop::linear_size>() == loop.trim_state().template head<Loop::linear_size>();
+    if (twin) {
+      c.method = sim::Method::rk4_hold;
+      c.reason = IntegratorReason::twin;
+    } else if (c.sample_rate > 0) {
+      c.method = sim::Method::rk4_hold;
+      c.reason = IntegratorReason::sampled;
+    } else if (!at_trim) {
+      c.method = sim::Method::rk4_hold;
+      c.reason = IntegratorReason::away_from_trim;
+    } else {
+      c.method = sim::Method::exponential_rk4_gust;
+      c.reason = IntegratorReason::gust_default;
+    }
+  } else {
+    const bool stiff = radius() * o.duration > kStiffnessLimit;
+    c.method = stiff ? sim::Method::bdf : sim::Method::adams;
+    c.reason = stiff ? IntegratorReason::stiff : IntegratorReason::non_stiff;
+  }
+  if (settings.substeps_given) {
+    c.substeps = o.substeps;
+  } else if (c.method == sim::Method::rk4_hold) {
+    c.substeps = rk4_substeps(c.segment, radius());
+    c.substeps_chosen = true;
+  } else if (c.method == sim::Method::exponential_rk4_gust && o.hold > 0) {
+    c.substeps = static_cast<int>(std::min(1e6, std::max(1.0, std::ceil(o.hold / kGustQuadratureStep - 1e-9))));
+  } else {
+    c.substeps = 1;
+  }
+  return c;
+}
+
+/// The options of one integration: the run's, with the chosen integrator.
+inline sim::SimulationOptions options_with(const RunSettings& settings, const IntegratorChoice& c) {
+  sim::SimulationOptions o = settings.options;
+  o.method = c.method;
+  o.substeps = c.substeps;
+  return o;
 }
 
 // ---- the CSV --------------------------------------------------------------------------------
+
+/// What a row needs besides the sample: the trim (for the totals) and which columns apply.
+struct RowFormat {
+  Trim<double> trim;
+  bool lyapunov = true;        ///< the mode has a Lyapunov function (else `E` is empty)
+  bool gust_velocities = true;  ///< the gust model has gust velocities (else gu … gr are empty)
+};
 
 class RunCsv {
  public:
@@ -124,7 +185,8 @@ class RunCsv {
     }
     out_ += '\n';
   }
-  void row(double t, const sim::LoopSample<double>& s, const Trim<double>& trim, bool lyapunov, bool gust) {
+  void row(double t, const sim::LoopSample<double>& s, const RowFormat& f) {
+    const Trim<double>& trim = f.trim;
     append_number(out_, t);
     vector(s.sigma);
     vector(s.omega);
@@ -133,7 +195,7 @@ class RunCsv {
     vector(s.attitude);
     vector(s.control);
     vector(s.disturbance);
-    if (gust) {
+    if (f.gust_velocities) {
       vector(s.gust);
     } else {
       out_ += ",,,,,,";
@@ -141,7 +203,7 @@ class RunCsv {
     out_ += ',';
     append_number(out_, s.h1);
     out_ += ',';
-    if (lyapunov) append_number(out_, s.lyapunov);
+    if (f.lyapunov) append_number(out_, s.lyapunov);
     out_ += '\n';
     ++rows_;
   }
@@ -182,7 +244,7 @@ class RowPipe {
   static constexpr std::size_t kChunk = 256;
 
   /// For `expected` outputs (more are kept in order and formatted at the end by the caller).
-  explicit RowPipe(std::size_t expected) : rows_(expected) {
+  RowPipe(std::size_t expected, const RowFormat& format) : rows_(expected), format_(format) {
     const std::size_t count = (expected + kChunk - 1) / kChunk;
     chunks_.reserve(count);
     for (std::size_t i = 0; i < count; ++i) chunks_.emplace_back(kChunk);
@@ -202,8 +264,7 @@ class RowPipe {
   void finish() noexcept { finished_.store(true, std::memory_order_release); }
 
   /// Formats chunks until none is left; both threads call it, each chunk is formatted once.
-  template <class Loop>
-  void format(const Loop& loop) {
+  void format() {
     for (;;) {
       const std::size_t c = next_chunk_.fetch_add(1, std::memory_order_relaxed);
       if (c >= chunks_.size()) return;
@@ -214,25 +275,21 @@ class RowPipe {
         available = published_.load(std::memory_order_acquire);
       }
       available = published_.load(std::memory_order_acquire);
-      for (std::size_t i = from; i < std::min(to, available); ++i) row(chunks_[c], rows_[i], loop);
+      for (std::size_t i = from; i < std::min(to, available); ++i) chunks_[c].row(rows_[i].t, rows_[i].sample, format_);
     }
   }
 
   /// Appends every formatted row, in order, to `csv` (after both formatters returned).
-  template <class Loop>
-  void append_to(RunCsv& csv, const Loop& loop) {
+  void append_to(RunCsv& csv) {
     for (RunCsv& c : chunks_) csv.append(std::move(c));
-    for (const KeptOutput& k : extra_) row(csv, k, loop);
+    for (const KeptOutput& k : extra_) csv.row(k.t, k.sample, format_);
   }
 
  private:
-  template <class Loop>
-  static void row(RunCsv& csv, const KeptOutput& k, const Loop& loop) {
-    csv.row(k.t, k.sample, loop.trim(), Loop::LawType::has_lyapunov, Loop::GustType::has_gust_velocities);
-  }
   std::vector<KeptOutput> rows_;  // sized up front: never reallocated while another thread reads it
   std::vector<KeptOutput> extra_;
   std::vector<RunCsv> chunks_;
+  RowFormat format_;
   std::atomic<std::size_t> published_{0};
   std::atomic<std::size_t> next_chunk_{0};
   std::atomic<bool> finished_{false};
@@ -256,8 +313,8 @@ struct NoiseFeed {
   bool replay = false;
   std::size_t next = 0;
   Noise operator()() {
-    if (tape != nullptr && replay) return next < tape->samples.size() ? tape->samples[next++] : source();
-    const Noise n = source();
+    if (tape != nullptr && replay) return next < tape->samples.size() ? tape->samples[next++] : source.next();
+    const Noise n = source.next();
     if (tape != nullptr) {
       if (tape->samples.size() < NoiseTape<Noise>::limit) {
         tape->samples.push_back(n);
@@ -273,48 +330,35 @@ struct NoiseFeed {
 
 struct Outcome {
   sim::SimulationReport report;
-  RunMetrics metrics;
+  sim::Metrics metrics;
   RunStatistics statistics;
   double csv_seconds = 0;                    ///< of which formatting CSV rows
   std::optional<sim::SampleCounts> samples;  ///< a sampled loop's counts at T
 };
 
-/// True for sim::SampledLoop.
-template <class Loop, class = void>
-struct is_sampled : std::false_type {};
-template <class Loop>
-struct is_sampled<Loop, std::void_t<decltype(Loop::is_sampled)>> : std::bool_constant<Loop::is_sampled> {};
-
 /// Integrates `loop` from x0, writing every output to `csv` when given (or publishing its sample
-/// to `pipe`, formatted by other threads), and computes its metrics.
+/// to `pipe`, formatted by other threads), and computes its metrics (sim::MetricsRecorder).
 template <class Loop, class NoiseSource>
 Outcome integrate(const Loop& loop, const typename Loop::State& x0, const sim::SimulationOptions& options,
-                  NoiseSource&& noise, RunCsv* csv, RowPipe* pipe = nullptr) {
+                  const RowFormat& format, NoiseSource&& noise, RunCsv* csv, RowPipe* pipe = nullptr) {
   using State = typename Loop::State;
   Outcome out;
-  RunMetrics& m = out.metrics;
+  sim::MetricsRecorder<Loop> metrics(loop);
   const auto start = Clock::now();
   State x = x0;
   const auto sink = [&](double t, const State& y) {
     if (csv == nullptr && pipe == nullptr) {  // metrics only (sweeps, the twin): h1 without the rest of a sample
-      const sim::PerformanceSample<double> p = loop.performance(y);
-      m.peak_h1 = std::max(m.peak_h1, p.h1);
-      m.peak_h1_bar = std::max(m.peak_h1_bar, p.h1_bar);
-      if constexpr (Loop::attitude_size > 0)
-        m.max_quaternion_drift = std::max(m.max_quaternion_drift, std::abs(Loop::attitude(y).norm() - 1));
+      metrics.observe(y);
       return;
     }
     const sim::LoopSample<double> s = loop.sample(y);
-    m.peak_h1 = std::max(m.peak_h1, s.h1);
-    m.peak_h1_bar = std::max(m.peak_h1_bar, s.h1_bar);
-    if constexpr (Loop::attitude_size > 0)
-      m.max_quaternion_drift = std::max(m.max_quaternion_drift, std::abs(s.attitude.norm() - 1));
+    metrics.observe(s.h1, s.h1_bar, s.attitude.norm());
     if (pipe != nullptr) {
       pipe->publish(t, s);
       return;
     }
     const auto row_start = Clock::now();
-    csv->row(t, s, loop.trim(), Loop::LawType::has_lyapunov, Loop::GustType::has_gust_velocities);
+    csv->row(t, s, format);
     out.csv_seconds += seconds_since(row_start);
   };
   out.report = sim::simulate(loop, x, options, noise, sink);
@@ -323,23 +367,10 @@ Outcome integrate(const Loop& loop, const typename Loop::State& x0, const sim::S
   out.statistics.steps = st.steps;
   out.statistics.rhs_evaluations = st.rhs_evaluations;
   out.statistics.jacobian_rhs_evaluations = st.jacobian_rhs_evaluations;
-  out.statistics.holds = st.holds;
+  out.statistics.segments = st.segments;
   out.statistics.restarts = st.restarts;
-  if constexpr (is_sampled<Loop>::value) out.samples = Loop::counts(x);  // also when the run failed
-  if (!out.report.ok()) return out;
-
-  const sim::LoopSample<double> end = loop.sample(x);
-  const double duration = options.duration;
-  const double duration_bar = duration / loop.normalization().time();
-  m.rms_h1 = std::sqrt(std::max(0.0, end.integrals(0)) / duration);
-  m.rms_h1_bar = std::sqrt(std::max(0.0, end.integrals(1)) / duration_bar);
-  m.z_energy = end.integrals(2);
-  m.d_energy = end.integrals(3);
-  m.l2_gain = m.d_energy > 0 ? std::sqrt(std::max(0.0, m.z_energy) / m.d_energy) : kNaN;
-  m.final_sigma = end.sigma.norm();
-  m.final_omega = end.omega.norm();
-  m.final_attitude_deg = Loop::attitude_size > 0 ? geodesic_distance(end.attitude) * 180 / kPi : kNaN;
-  m.final_lyapunov = end.lyapunov;
+  if constexpr (sim::detail::is_sampled_loop<Loop>::value) out.samples = Loop::counts(x);  // also when it failed
+  if (out.report.ok()) out.metrics = metrics.finish(x, options.duration);
   return out;
 }
 
@@ -347,80 +378,55 @@ Outcome integrate(const Loop& loop, const typename Loop::State& x0, const sim::S
 [[noreturn]] void integrator_failed(const Scenario& s, const sim::SimulationReport& r, double duration,
                                     const char* which);
 
-// ---- laws and gust models -------------------------------------------------------------------
+// ---- the loops ------------------------------------------------------------------------------
 
 /// Everything the runs share.
 struct Context {
   const Scenario& scenario;
   const std::vector<std::string>& overrides;
-  Settings settings;
-  Quaternion<double> q0 = identity_quaternion<double>();
-  std::string gains_text;  ///< "# gains: ..." metadata
-  bool twin = false;       ///< simulate the open-loop twin
-  bool csv = true;         ///< format the time-series CSV (sweeps only need the metrics)
+  RunSettings settings;
+  Deviation<double> initial;  ///< σ(0), ω(0), q(0)
+  bool twin = false;          ///< simulate the open-loop twin
+  bool csv = true;            ///< format the time-series CSV (sweeps only need the metrics)
   RunResult& result;
   unsigned jobs = 1;  ///< > 1: the twin and half the CSV rows on a second thread (RunRequest::jobs)
 };
 
-/// "sampled-data controller at f Hz (zero-order hold), ..." for the CSV metadata and the summary (run.cpp).
-std::string sampled_text(const Scenario& s);
-
-/// The integrator line of the CSV metadata and the summary (run.cpp). `sample_period` > 0: a
-/// sampled-data controller cuts the holds at its samples (sim::simulate).
-std::string integrator_text(const sim::SimulationOptions& o, bool substeps_given, double sample_period = 0);
-
 /// Runs the loop (and its twin), formats the CSV into the context's result.
 template <class Loop, class MakeNoise>
 void run_loop(Context& c, const Loop& loop, MakeNoise make_noise) {
+  using Properties = ModeProperties<typename Loop::ModeType>;
   const Scenario& s = c.scenario;
   RunResult& result = c.result;
-  sim::SimulationOptions options = c.settings.options;
-  const typename Loop::State x0 = loop.initial_state(s.initial.velocity_error, s.initial.rate_error, c.q0);
-  const double hold = options.hold > 0 ? options.hold : options.output_step;
-  // The gust default, exponential_rk4_gust, where it suits the run (else rk4_hold); its twin is
-  // rk4_hold: without the controller the loop is not stiff, and the undamped twin of a long run
-  // drifts away from the trim the exponential methods linearize about.
-  if (c.settings.method_defaulted && options.method == sim::Method::exponential_rk4_gust &&
-      !exponential_suits(loop, x0))
-    options.method = sim::Method::rk4_hold;
-  if (options.method == sim::Method::rk4_hold && !c.settings.substeps_given)
-    options.substeps = auto_substeps(loop, x0, hold);
-  double sample_period = 0;
-  if constexpr (is_sampled<Loop>::value) sample_period = 1 / loop.sample_rate();
-  result.integrator = integrator_text(options, c.settings.substeps_given, sample_period);
-  result.duration = options.duration;
+  const typename Loop::State x0 = loop.initial_state(c.initial);
+  result.integrator = choose_integrator(c.settings, loop, x0, false);
+  const sim::SimulationOptions options = options_with(c.settings, result.integrator);
+  const RowFormat format{loop.trim(), Properties::has_lyapunov, Loop::GustType::has_gust_velocities};
 
   const std::vector<double> times = sim::output_times(options.duration, options.output_step);
   RunCsv csv(c.csv ? times.size() + 1 : 0);
-  csv.comment("nlhinf " NLHINF_VERSION_STRING);
-  csv.comment("scenario: " + s.path);
-  for (const std::string& o : c.overrides) csv.comment("set: " + o);
-  csv.comment("mode: " + std::string(name_of(s.controller.mode)) + c.gains_text);
-  csv.comment("disturbance: " + result.disturbance);
-  csv.comment("integrator: " + result.integrator);
-  csv.comment("duration: " + format_number(options.duration) +
-              " s, output_step: " + format_number(options.output_step) + " s, units: " + std::string(name_of(s.units)));
-  if (s.controller.sample_rate) csv.comment("controller: " + result.controller);
+  for (const std::string& line : run_metadata(s, c.overrides, result)) csv.comment(line);
   csv.header();
 
-  // The open-loop twin: the same gusts (NoiseFeed), its substeps from its own stiffness (without
-  // the controller it is not stiff: F-16, 4 substeps instead of 18); only its metrics are used.
-  // With c.jobs > 1 it runs on a second thread during the closed loop, and then that thread helps
-  // format the closed loop's CSV rows as they come (RowPipe): the same bytes either way.
+  // The open-loop twin: the same gusts (NoiseFeed), its own integrator (without the controller it
+  // is not stiff: F-16, 4 substeps instead of 18); only its metrics are used. With c.jobs > 1 it
+  // runs on a second thread during the closed loop, and then that thread helps format the closed
+  // loop's CSV rows as they come (RowPipe): the same bytes either way.
   using Noise = typename Loop::Noise;
   using Feed = NoiseFeed<decltype(make_noise()), Noise>;
   const bool parallel = c.twin && c.jobs > 1;
   const Loop open = loop.uncontrolled();
-  sim::SimulationOptions twin_options = options;
-  if (c.settings.method_defaulted) twin_options.method = sim::Method::rk4_hold;
-  if (c.twin && twin_options.method == sim::Method::rk4_hold && !c.settings.substeps_given)
-    twin_options.substeps = auto_substeps(open, x0, hold);
+  std::optional<sim::SimulationOptions> twin_options;
+  if (c.twin) {
+    result.twin_integrator = choose_integrator(c.settings, open, x0, true);
+    twin_options = options_with(c.settings, *result.twin_integrator);
+  }
   NoiseTape<Noise> tape;
   Feed closed_feed{make_noise(), c.twin && !parallel ? &tape : nullptr};
   Feed twin_feed{make_noise()};
   const bool piped = parallel && c.csv;
   std::optional<RowPipe> pipe;
-  if (piped) pipe.emplace(times.size() + 1);  // the outputs at 0 and at `times`
+  if (piped) pipe.emplace(times.size() + 1, format);  // the outputs at 0 and at `times`
   /// Tells the pipe the closed loop is over however it ends, so no formatter waits forever.
   struct Finish {
     std::optional<RowPipe>& pipe;
@@ -431,8 +437,8 @@ void run_loop(Context& c, const Loop& loop, MakeNoise make_noise) {
   std::future<Outcome> twin_run;
   if (parallel) {
     twin_run = std::async(std::launch::async, [&] {
-      Outcome twin = integrate(open, x0, twin_options, twin_feed, nullptr);
-      if (pipe) pipe->format(loop);
+      Outcome twin = integrate(open, x0, *twin_options, format, twin_feed, nullptr);
+      if (pipe) pipe->format();
       return twin;
     });
   }
@@ -440,24 +446,21 @@ void run_loop(Context& c, const Loop& loop, MakeNoise make_noise) {
   Outcome closed;
   {
     const Finish finish{pipe};
-    closed = integrate(loop, x0, options, closed_feed, c.csv && !piped ? &csv : nullptr, piped ? &*pipe : nullptr);
+    closed = integrate(loop, x0, options, format, closed_feed, c.csv && !piped ? &csv : nullptr,
+                       piped ? &*pipe : nullptr);
   }
-  if (closed.samples) {
-    SampledRunStatistics st;
-    st.sample_rate = *s.controller.sample_rate;
-    st.samples = static_cast<long>(closed.samples->samples);
-    st.saturated = static_cast<long>(closed.samples->saturated);
-    st.rejected = static_cast<long>(closed.samples->rejected);
-    result.sampled = st;
-  }
+  if (closed.samples)
+    result.sampled = SampledRunStatistics{static_cast<long>(closed.samples->samples),
+                                          static_cast<long>(closed.samples->saturated),
+                                          static_cast<long>(closed.samples->rejected)};
   if (!closed.report.ok()) integrator_failed(s, closed.report, options.duration, "");
   std::optional<Outcome> twin_parallel;
   if (piped) {
     // What formatting adds after the integration: the rows the second thread has not done yet.
     const auto start = Clock::now();
-    pipe->format(loop);
+    pipe->format();
     twin_parallel = twin_run.get();
-    pipe->append_to(csv, loop);
+    pipe->append_to(csv);
     closed.csv_seconds = seconds_since(start);
     closed.statistics.wall_seconds += closed.csv_seconds;
   } else if (parallel) {
@@ -470,7 +473,6 @@ void run_loop(Context& c, const Loop& loop, MakeNoise make_noise) {
   result.csv_seconds = closed.csv_seconds;
 
   if (c.twin) {
-    result.twin_integrator = integrator_text(twin_options, c.settings.substeps_given, sample_period);
     Outcome twin;
     if (twin_parallel) {
       twin = std::move(*twin_parallel);
@@ -479,7 +481,7 @@ void run_loop(Context& c, const Loop& loop, MakeNoise make_noise) {
         twin_feed.tape = &tape;
         twin_feed.replay = true;
       }
-      twin = integrate(open, x0, twin_options, twin_feed, nullptr);
+      twin = integrate(open, x0, *twin_options, format, twin_feed, nullptr);
     }
     if (!twin.report.ok()) integrator_failed(s, twin.report, options.duration, " in the open-loop twin (u = 0)");
     result.open_loop = twin.metrics;
@@ -487,79 +489,65 @@ void run_loop(Context& c, const Loop& loop, MakeNoise make_noise) {
   }
 }
 
-/// True for the mode laws (they have a Mode a SampledController can take), not OpenLoopLaw.
-template <class Law, class = void>
-struct has_mode : std::false_type {};
-template <class Law>
-struct has_mode<Law, std::void_t<typename Law::Mode>> : std::true_type {};
-
 /// Runs the continuous loop, or (controller.sample_rate) the same loop with the sampled-data
 /// controller of its mode in place of the continuous law.
-template <class Law, class Gust, class MakeNoise>
-void run_controlled(Context& c, const sim::ClosedLoop<Law, Gust>& loop, MakeNoise make_noise) {
+template <class Mode, class Gust, class MakeNoise>
+void run_controlled(Context& c, const sim::ClosedLoop<Mode, Gust>& loop, MakeNoise make_noise) {
   const ControllerSpec& spec = c.scenario.controller;
-  if constexpr (has_mode<Law>::value) {
+  if constexpr (ModeProperties<Mode>::gains.count() > 0) {
     if (spec.sample_rate) {
-      SaturationLimits<double> limits;
-      limits.force = spec.force_limit;
-      limits.moment = spec.moment_limit;
-      const auto controller = SampledController<typename Law::Mode>::create(loop.law().mode(), limits);
+      const auto controller = SampledController<Mode>::create(loop.mode(), spec.limits);
       if (!controller.ok())
         throw Error(ExitCode::failure, std::string("internal error: the sampled controller refused the limits: ") +
-                                           describe(controller.status));
-      c.result.controller = sampled_text(c.scenario);
-      run_loop(c, sim::SampledLoop<Law, Gust>(loop, controller.value, *spec.sample_rate), make_noise);
+                                           describe(controller.status()));
+      c.result.controller = ControllerSettings{true, *spec.sample_rate, spec.limits};
+      run_loop(c, sim::SampledLoop<Mode, Gust>(loop, controller.value(), *spec.sample_rate), make_noise);
       return;
     }
   }
-  c.result.controller = "continuous law";
+  c.result.controller = ControllerSettings{};
   run_loop(c, loop, make_noise);
 }
 
-/// Picks the gust model for the law.
-template <class Law>
-void run_law(Context& c, const Law& law, const Law& normalized_law) {
+/// The noise maker of a gust model: a fresh source of (seed, run 0) each call.
+template <class Gust>
+auto noise_of(const Gust& gust, std::uint64_t seed) {
+  return [&gust, seed] { return gust.noise_source(seed, 0); };
+}
+
+/// Builds the gust model of the scenario for `mode` and runs its loops.
+template <class Mode>
+void run_mode(Context& c, const Mode& mode) {
   const Scenario& s = c.scenario;
-  const MassPropertiesd& body = s.vehicle.body;
-  const Trim<double>& trim = s.trim.trim;
   const Normalizationd& n = s.normalization;
   const std::uint64_t seed = c.settings.seed;
   const double dt = c.settings.sample_time;
-  const std::string length_unit = s.units == Units::si ? "m" : "ft";
-  const std::string speed_unit = length_unit + "/s";
+  DisturbanceSettings& d = c.result.disturbance;
+  d.model = s.gust.model;
+  d.sample_time = dt;
+  d.seed = seed;
   switch (s.gust.model) {
     case GustModel::none: {
-      c.result.disturbance = "none (d = 0)";
-      const sim::ClosedLoop<Law, sim::NoGust<double>> loop(body, trim, law, normalized_law, n, {});
-      run_controlled(c, loop, [] { return [] { return sim::NoGust<double>::Noise(); }; });
+      const sim::NoGust<double> gust;
+      run_controlled(c, sim::ClosedLoop<Mode, sim::NoGust<double>>(mode, n, gust), noise_of(gust, seed));
       return;
     }
     case GustModel::dryden: {
-      if constexpr (std::is_same_v<Law, sim::HoverLaw<double>> ||
-                    std::is_same_v<Law, sim::HoverVelocityOnlyLaw<double>>) {
-        break;  // unreachable (not instantiated): the loader refuses Dryden at hover (ERRATA 13)
+      if constexpr (ModeProperties<Mode>::trim == TrimRequirement::hover) {
+        break;  // the loader refuses Dryden at hover (ERRATA 13)
       } else {
-        const double length = *s.gust.scale_length;
-        const bool given = s.gust.intensity.has_value();
-        const double sigma_w =
-            given ? *s.gust.intensity
-                  : thunderstorm_intensity(length, s.units == Units::si ? UnitSystem::si : UnitSystem::imperial);
-        const DrydenParametersd p{trim.velocity.norm(), length, sigma_w, s.vehicle.span.value_or(0.0)};
-        const auto filter = DrydenFilterd::create(p, dt);
+        d.scale_length = *s.gust.scale_length;
+        d.intensity_from_eq55 = !s.gust.intensity.has_value();
+        d.intensity = d.intensity_from_eq55 ? thunderstorm_intensity(d.scale_length, s.units) : *s.gust.intensity;
+        d.airspeed = mode.trim().velocity.norm();
+        d.span = s.vehicle.span.value_or(0.0);
+        const auto filter = DrydenFilterd::create({d.airspeed, d.scale_length, d.intensity, d.span}, dt);
         if (!filter.ok())
-          throw ScenarioError(
-              {Diagnostic{s.where("gust.model"), "gust.model",
-                          std::string("the Dryden filters refuse these inputs: ") + describe(filter.status)}});
-        c.result.disturbance =
-            "dryden (Eq. 56 of the Eq. 54 gust velocities), L_w = " + format_number(length) + " " + length_unit +
-            ", sigma_w = " + format_number(sigma_w) + " " + speed_unit + (given ? " (gust.intensity)" : " (Eq. 55)") +
-            ", V_t = |Sigma0| = " + format_number(p.speed) + " " + speed_unit + ", b = " + format_number(p.span) + " " +
-            length_unit + ", noise held " + format_number(dt) + " s, seed " + std::to_string(seed);
-        const sim::DrydenGust<double> gust(filter.value);
-        const sim::ClosedLoop<Law, sim::DrydenGust<double>> loop(body, trim, law, normalized_law, n, gust);
-        run_controlled(c, loop, [&] {
-          return [source = HeldNoiseSource<DrydenFilterd>(seed, 0, filter.value)]() mutable { return source.next(); };
-        });
+          throw ScenarioError({Diagnostic{s.where("gust.model"), "gust.model",
+                                          std::string("the Dryden filters refuse these inputs: ") +
+                                              describe(filter.status())}});
+        const sim::DrydenGust<double> gust(filter.value());
+        run_controlled(c, sim::ClosedLoop<Mode, sim::DrydenGust<double>>(mode, n, gust), noise_of(gust, seed));
         return;
       }
     }
@@ -568,40 +556,43 @@ void run_law(Context& c, const Law& law, const Law& normalized_law) {
       p.intensity.head<3>() = s.gust.force_intensity;
       p.intensity.tail<3>() = s.gust.moment_intensity;
       p.correlation_time.setConstant(*s.gust.correlation_time);
+      d.rms = p.intensity;
+      d.correlation_time = *s.gust.correlation_time;
       const auto filter = GaussMarkovFilterd::create(p, dt);
       if (!filter.ok())
-        throw ScenarioError(
-            {Diagnostic{s.where("gust.model"), "gust.model",
-                        std::string("the Gauss-Markov filters refuse these inputs: ") + describe(filter.status)}});
-      const std::string force = s.units == Units::si ? "N" : "lbf";
-      const std::string moment = s.units == Units::si ? "N*m" : "ft*lbf";
-      c.result.disturbance = "gauss_markov (body-axis force and moment), rms force [" + format_number(p.intensity(0)) +
-                             ", " + format_number(p.intensity(1)) + ", " + format_number(p.intensity(2)) + "] " +
-                             force + ", rms moment [" + format_number(p.intensity(3)) + ", " +
-                             format_number(p.intensity(4)) + ", " + format_number(p.intensity(5)) + "] " + moment +
-                             ", correlation time " + format_number(p.correlation_time(0)) + " s, noise held " +
-                             format_number(dt) + " s, seed " + std::to_string(seed);
-      const sim::GaussMarkovGust<double> gust(filter.value);
-      const sim::ClosedLoop<Law, sim::GaussMarkovGust<double>> loop(body, trim, law, normalized_law, n, gust);
-      run_controlled(c, loop, [&] {
-        return
-            [source = HeldNoiseSource<GaussMarkovFilterd>(seed, 0, filter.value)]() mutable { return source.next(); };
-      });
+        throw ScenarioError({Diagnostic{s.where("gust.model"), "gust.model",
+                                        std::string("the Gauss-Markov filters refuse these inputs: ") +
+                                            describe(filter.status())}});
+      const sim::GaussMarkovGust<double> gust(filter.value());
+      run_controlled(c, sim::ClosedLoop<Mode, sim::GaussMarkovGust<double>>(mode, n, gust), noise_of(gust, seed));
       return;
     }
   }
   throw Error(ExitCode::failure, "internal error: unhandled gust model");
 }
 
-/// Runs the scenario with this law (and its normalized twin), one definition per law in its own
-/// translation unit (run_mode_*.cpp).
-void run_mode(Context& c, const sim::OpenLoopLaw<double>& law, const sim::OpenLoopLaw<double>& normalized_law);
-void run_mode(Context& c, const sim::VelocityBodyRateLaw<double>& law,
-              const sim::VelocityBodyRateLaw<double>& normalized_law);
-void run_mode(Context& c, const sim::VelocityAttitudeLaw<double>& law,
-              const sim::VelocityAttitudeLaw<double>& normalized_law);
-void run_mode(Context& c, const sim::HoverLaw<double>& law, const sim::HoverLaw<double>& normalized_law);
-void run_mode(Context& c, const sim::HoverVelocityOnlyLaw<double>& law,
-              const sim::HoverVelocityOnlyLaw<double>& normalized_law);
+/// The physical mode of the scenario with the design's gains, and its run.
+template <class Mode>
+void run_scenario_mode(Context& c, const ControlGains<double>& gains) {
+  const Scenario& s = c.scenario;
+  const auto mode = Mode::create(s.vehicle.body, s.trim.trim, s.controller.weights, gains);
+  if (!mode.ok())
+    throw Error(ExitCode::failure,
+                std::string("internal error: the core refused the run's mode: ") + describe(mode.status()));
+  run_mode(c, mode.value());
+}
+
+/// The registered modes of translation unit `part` (index % kRunParts == part), run_part.inc.
+template <std::size_t part>
+void run_part(Context& c, const ControlGains<double>& gains);
+static_assert(kRunParts == 4, "declare one specialization of run_part per part");
+template <>
+void run_part<0>(Context& c, const ControlGains<double>& gains);
+template <>
+void run_part<1>(Context& c, const ControlGains<double>& gains);
+template <>
+void run_part<2>(Context& c, const ControlGains<double>& gains);
+template <>
+void run_part<3>(Context& c, const ControlGains<double>& gains);
 
 }  // namespace nlhinf::cli::run_detail

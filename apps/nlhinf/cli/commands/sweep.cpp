@@ -23,6 +23,7 @@
 #include "cli/commands/run.hpp"
 #include "cli/number_format.hpp"
 #include "cli/output.hpp"
+#include "cli/settings.hpp"
 
 namespace nlhinf::cli {
 namespace {
@@ -215,6 +216,42 @@ PointRange shard_range(std::size_t points, const Shard& shard) noexcept {
   return {bound(shard.index - 1), bound(shard.index)};
 }
 
+std::vector<Scenario> load_sweep_points(const std::string& path, const std::vector<Override>& overrides,
+                                        const Scenario& base) {
+  const SweepSpec& spec = *base.sweep;
+  const bool designs_given = !spec.designs.empty();
+  const std::vector<DesignMethod> designs =
+      designs_given ? spec.designs : std::vector<DesignMethod>{base.controller.design};
+  std::vector<Scenario> scenarios;
+  scenarios.reserve(spec.values.size() * designs.size());
+  std::vector<Diagnostic> problems;
+  const auto seen = [&](const Diagnostic& d) {
+    for (const Diagnostic& p : problems)
+      if (p.str() == d.str()) return true;
+    return false;
+  };
+  for (std::size_t v = 0; v < spec.values.size(); ++v) {
+    for (std::size_t d = 0; d < designs.size(); ++d) {
+      std::vector<Override> point = overrides;
+      const Location at = v < spec.value_locations.size() ? spec.value_locations[v] : base.where("sweep.values");
+      point.push_back({spec.parameter, toml_value(spec.values[v]), at});
+      if (designs_given)
+        point.push_back({"controller.design", "\"" + std::string(name_of(designs[d])) + "\"", base.where("sweep.designs")});
+      try {
+        scenarios.push_back(load_scenario(path, point));
+      } catch (const ScenarioError& e) {
+        for (Diagnostic p : e.diagnostics()) {
+          p.message += " (sweep point " + spec.parameter + " = " + csv_value(spec.values[v]) +
+                       (designs_given ? ", design " + std::string(name_of(designs[d])) : std::string()) + ")";
+          if (!seen(p)) problems.push_back(std::move(p));
+        }
+      }
+    }
+  }
+  if (!problems.empty()) throw ScenarioError(std::move(problems));
+  return scenarios;
+}
+
 SweepResult compute_sweep(const std::string& path, const std::vector<Override>& overrides,
                           const SweepOptions& options) {
   const auto start = Clock::now();
@@ -229,29 +266,20 @@ SweepResult compute_sweep(const std::string& path, const std::vector<Override>& 
                                     "of every point)"}});
   const SweepSpec& spec = *base.sweep;
   const std::vector<std::int64_t> seeds =
-      spec.seeds.empty() ? std::vector<std::int64_t>{base.gust.seed.value_or(1)} : spec.seeds;
+      spec.seeds.empty() ? std::vector<std::int64_t>{static_cast<std::int64_t>(resolve_settings(base).seed)} : spec.seeds;
   const bool designs_given = !spec.designs.empty();
   const std::vector<DesignMethod> designs =
       designs_given ? spec.designs : std::vector<DesignMethod>{base.controller.design};
-  const bool open_loop = base.controller.mode == Mode::open_loop;
+  const bool open_loop = mode_info(base.controller.mode).gains.count() == 0;
 
   // Every (value, design) scenario, validated before anything runs.
   const std::size_t V = spec.values.size(), S = seeds.size(), D = designs.size();
-  std::vector<Scenario> scenarios;
-  scenarios.reserve(V * D);
-  for (std::size_t v = 0; v < V; ++v) {
-    for (std::size_t d = 0; d < D; ++d) {
-      std::vector<Override> point = overrides;
-      point.push_back({spec.parameter, toml_value(spec.values[v])});
-      if (designs_given) point.push_back({"controller.design", "\"" + std::string(name_of(designs[d])) + "\""});
-      scenarios.push_back(load_scenario(path, point));
-    }
-  }
+  const std::vector<Scenario> scenarios = load_sweep_points(path, overrides, base);
   const auto scenario_of = [&](std::size_t v, std::size_t d) -> const Scenario& { return scenarios[v * D + d]; };
 
   std::vector<std::string> columns{spec.parameter};
   for (const std::string& c : sweep_columns()) columns.push_back(c);
-  SweepResult result{CsvTable(std::move(columns)), 0, 0, 0, 0, {}, 0, 1};
+  SweepResult result{CsvTable(std::move(columns)), 0, 0, 0, 0, {}, 0, 1, base.units};
   result.points = V * S * D;
   const PointRange range = shard_range(result.points, options.shard);
   const auto point_at = [&](std::size_t p) { return Point{p / (S * D), seeds[(p / D) % S], p % D}; };
@@ -380,7 +408,7 @@ void run_sweep(const CommandOptions& options, unsigned jobs, const std::string& 
   std::string text;
   if (o.shard.index == 1) {
     CsvTable head(r.table.columns());
-    add_standard_metadata(head, options.scenario, options.sets);
+    add_standard_metadata(head, options.scenario, options.sets, r.units);
     head.add_comment("sweep: " + std::to_string(r.points) + " points");
     text = head.str();
   }

@@ -1,9 +1,8 @@
 #pragma once
 /// @file
 /// `nlhinf sweep`: every combination of sweep.values × sweep.seeds × sweep.designs, one `sweep`
-/// CSV row each (CONTRACT.md), in a stable order, in parallel, optionally one shard of it.
+/// CSV row each (docs/csv-format.md), in a stable order, in parallel, optionally one shard of it.
 ///
-/// Semantics (docs/sweep.md):
 /// - Points in value-major order: for each value, for each seed, for each design. Seeds default to
 ///   [gust.seed] (1), designs to [controller.design]. Point p (0-based) of P belongs to shard K of
 ///   N when floor((K−1)·P/N) ≤ p < floor(K·P/N): shards are contiguous, so `cat` of the shard
@@ -11,7 +10,8 @@
 ///   lines and the header.
 /// - Each point is the scenario with `--set PARAMETER=VALUE` (and controller.design when
 ///   sweep.designs is given) validated exactly like the file, then gust.seed = the point's seed.
-///   Every (value, design) is validated before anything runs: an invalid point is exit 3.
+///   Every (value, design) is validated before anything runs (load_sweep_points, which `check`
+///   runs too): an invalid point is exit 3, reported at the value's position in sweep.values.
 /// - Each design is computed once: per design when the swept key is under gust., simulation. or
 ///   initial. (it cannot change the gains), else per (value, design).
 /// - Each point is `nlhinf run` without the time series: the closed loop and, with a gust and a
@@ -69,10 +69,17 @@ struct SweepResult {
   std::vector<std::string> messages;  ///< one per failed design or point (in point order)
   double seconds = 0;                 ///< wall time
   unsigned jobs = 1;                  ///< threads used
+  UnitSystem units = UnitSystem::imperial;
 };
 
-/// The CONTRACT.md columns after the swept key's name.
+/// The columns after the swept key's name (docs/csv-format.md).
 [[nodiscard]] const std::vector<std::string>& sweep_columns();
+
+/// Every (value, design) scenario of the sweep of `base` (loaded from `path` with `overrides`),
+/// value-major, validated; a point's problems are reported at its value's position in
+/// sweep.values (ScenarioError with all of them, each once).
+[[nodiscard]] std::vector<Scenario> load_sweep_points(const std::string& path, const std::vector<Override>& overrides,
+                                                      const Scenario& base);
 
 /// Runs the sweep of the scenario file `path` with `overrides` (the --set options).
 /// Throws ScenarioError (exit 3) when the scenario has no [sweep] or a point is invalid.
