@@ -1,5 +1,5 @@
 # libFuzzer targets (clang only; NLHINF_BUILD_FUZZERS, see the top-level CMakeLists.txt and
-# docs/static-analysis.md).
+# docs/dev/static-analysis.md).
 #
 # fuzz_scenario_loader: the scenario loader (cli/scenario.cpp and what it needs) compiled into the
 # fuzzer itself with -fsanitize=fuzzer,address,undefined, so the code under test is instrumented

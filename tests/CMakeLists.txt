@@ -50,3 +50,10 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE
 add_executable(readme_example "${CMAKE_CURRENT_BINARY_DIR}/readme_example.cpp")
 target_link_libraries(readme_example PRIVATE nlhinf::nlhinf nlhinf_warnings)
 add_test(NAME "README: the embedding example compiles and certifies the F-16 design" COMMAND readme_example)
+
+# Every citation in the tree resolves inside it: ERRATA n has its heading in docs/errata.md, no file
+# outside the repository is named, every docs link and anchor exists, and every test docs/errata.md
+# says pins an entry is a test of this build.
+add_test(NAME "docs: every citation, link and pinning test named in the tree exists"
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DCTEST_COMMAND=${CMAKE_CTEST_COMMAND} -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_citations.cmake)

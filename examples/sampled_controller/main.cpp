@@ -16,18 +16,16 @@ namespace {
 using namespace nlhinf;
 using V3 = Vector3<double>;
 
-/// The vehicle between two samples: Eq. (14) under the held command, RK4 in `steps` steps.
+/// The vehicle between two samples: Eq. (14) about the trim (PerturbationDynamics) under the held
+/// command, RK4 in `steps` steps.
 struct Plant {
-  MassPropertiesd body;
-  Trim<double> trim;
+  PerturbationDynamics<double> eq14;
   V3 sigma = V3::Zero(), omega = V3::Zero();  // deviations from trim
 
   void advance(const Command<double>& u, double dt, int steps) {
     const double h = dt / steps;
     for (int i = 0; i < steps; ++i) {
-      const auto f = [&](const V3& s, const V3& w) {
-        return perturbation_dynamics(body, trim, s, w, u.force, u.moment);
-      };
+      const auto f = [&](const V3& s, const V3& w) { return eq14(s, w, u.force, u.moment); };
       const RigidBodyRates<double> k1 = f(sigma, omega);
       const RigidBodyRates<double> k2 = f(sigma + h / 2 * k1.velocity, omega + h / 2 * k1.body_rate);
       const RigidBodyRates<double> k3 = f(sigma + h / 2 * k2.velocity, omega + h / 2 * k2.body_rate);
@@ -37,10 +35,10 @@ struct Plant {
     }
   }
   /// What the sensors read: total velocity and rate (the attitude is not used by this mode).
-  [[nodiscard]] Measurement<double> measure() const {
-    Measurement<double> m;
-    m.velocity = trim.velocity + sigma;
-    m.body_rate = trim.body_rate + omega;
+  [[nodiscard]] Measurementd measure() const {
+    Measurementd m;
+    m.velocity = eq14.trim().velocity + sigma;
+    m.body_rate = eq14.trim().body_rate + omega;
     return m;
   }
 };
@@ -49,34 +47,34 @@ struct Plant {
 
 int main() {
   // ---- configuration, once (plain numbers) --------------------------------------------------
-  const auto body = MassPropertiesd::create(636.6, InertiaComponents<double>{9496, 55814, 63100, 0, -982, 0});
-  const Trim<double> trim{V3(500, 20, 2), V3(0.1, 0.1, 0.1)};  // F-16, Sec. VII.C
-  const DesignWeightsd weights{2, 1, 1, 1, 1};                 // γ = 2, every ρ = 1
+  const auto body = MassPropertiesd::create(636.6, InertiaComponentsd{9496, 55814, 63100, 0, -982, 0});
+  const Trimd trim{V3(500, 20, 2), V3(0.1, 0.1, 0.1)};  // F-16, Sec. VII.C
+  const DesignWeightsd weights{2, 1, 1, 1, 1};          // γ = 2, every ρ = 1
   // The paper's printed gains C̄σ = 0.0356, C̄ω = 0.0281 (Sec. VII.D.1) in physical units (Eq. 58):
   // what `nlhinf design` prints as c_sigma, c_omega for data/scenarios/f16_velocity_body_rate.toml.
-  const ControlGains<double> gains{1138.003, 89060.72, 0.0};  // slug/s, slug·ft²/s
-  SaturationLimits<double> limits;
+  const ControlGainsd gains{1138.003, 89060.72, 0.0};  // slug/s, slug·ft²/s
+  SaturationLimitsd limits;
   limits.force = V3(2.0e4, 2.0e4, 2.0e4);   // lbf
   limits.moment = V3(5.0e4, 5.0e4, 5.0e4);  // ft·lbf
-  if (!body) return std::printf("mass properties refused: %s\n", describe(body.status)), 1;
-  const auto mode = VelocityBodyRateModed::create(body.value, trim, weights, gains);
-  if (!mode) return std::printf("mode refused: %s\n", describe(mode.status)), 1;
-  auto made = SampledVelocityBodyRateControllerd::create(mode.value, limits);
-  if (!made) return std::printf("controller refused: %s\n", describe(made.status)), 1;
-  SampledVelocityBodyRateControllerd& controller = made.value;
+  if (!body) return std::printf("mass properties refused: %s\n", describe(body.status())), 1;
+  const auto mode = VelocityBodyRateModed::create(body.value(), trim, weights, gains);
+  if (!mode) return std::printf("mode refused: %s\n", describe(mode.status())), 1;
+  auto made = SampledVelocityBodyRateControllerd::create(mode.value(), limits);
+  if (!made) return std::printf("controller refused: %s\n", describe(made.status())), 1;
+  SampledVelocityBodyRateControllerd& controller = made.value();
 
   // ---- the fixed-rate loop --------------------------------------------------------------------
   constexpr double rate = 100;  // Hz
   constexpr double dt = 1 / rate;
   constexpr long samples = 3000;  // 30 s
-  Plant plant{body.value, trim, V3(30, -10, 5), V3(0.05, -0.05, 0.02)};
+  Plant plant{PerturbationDynamics<double>(body.value(), trim), V3(30, -10, 5), V3(0.05, -0.05, 0.02)};
   const double start = std::hypot(plant.sigma.norm(), plant.omega.norm());
   long saturated = 0, rejected = 0;
   bool within_limits = true;
   for (long k = 0; k < samples; ++k) {
-    Measurement<double> m = plant.measure();
-    if (k == 150) m.body_rate(1) = std::nan("");     // a sensor glitch at t = 1.5 s
-    const Command<double> u = controller.update(m);  // the flight-software call
+    Measurementd m = plant.measure();
+    if (k == 150) m.body_rate(1) = std::nan("");  // a sensor glitch at t = 1.5 s
+    const Commandd u = controller.update(m);      // the flight-software call
     if (u.status.any_saturated()) ++saturated;
     if (u.status.rejected()) ++rejected;
     within_limits = within_limits && (u.force.cwiseAbs().array() <= limits.force.array()).all() &&

@@ -1,4 +1,4 @@
-# Golden-file regression tests (docs/golden-files.md): every scenario in scenarios/ is run with the
+# Golden-file regression tests (docs/dev/golden-files.md): every scenario in scenarios/ is run with the
 # built nlhinf and its CSV compared, column by column, with data/golden/<name>.csv by compare_csv,
 # within 100 x the error level of the integrator the scenario pins.
 if(NOT TARGET nlhinf_app)

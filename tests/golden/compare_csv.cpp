@@ -11,7 +11,7 @@
 // with R, A, P each multiplied by K (default 1; the tests pass the integrator's own rtol, atol and
 // a factor). Empty fields must be empty in both, non-finite values spelled the same, and each row
 // must have the header's number of fields. The peak term is there because an integrator's error is
-// set by the largest value a component has had, not by its current one (docs/golden-files.md).
+// set by the largest value a component has had, not by its current one (docs/dev/golden-files.md).
 // On failure the first mismatches are printed. Exit: 0 match, 1 mismatch, 2 usage or unreadable file.
 #include <algorithm>
 #include <cerrno>
@@ -69,7 +69,7 @@ bool read_table(const std::string& path, Table& t, std::string& error) {
     ++number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (!line.empty() && line[0] == '#') {
-      if (!header_seen) ++t.metadata_lines;  // metadata is leading only (CONTRACT.md)
+      if (!header_seen) ++t.metadata_lines;  // metadata is leading only (docs/cli.md)
       continue;
     }
     if (!header_seen) {

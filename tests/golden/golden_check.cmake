@@ -7,7 +7,7 @@
 # runs it, so even the metadata lines match.
 cmake_minimum_required(VERSION 3.25)
 
-set(max_bytes 200000)  # goldens stay small (docs/golden-files.md)
+set(max_bytes 200000)  # goldens stay small (docs/dev/golden-files.md)
 
 # A golden must not move when a default does: every setting that shapes the numbers is written out.
 file(READ "${SOURCE_DIR}/${SCENARIO}" scenario_text)
@@ -26,11 +26,11 @@ foreach(key IN LISTS required)
 endforeach()
 if(missing)
   list(JOIN missing ", " missing)
-  message(FATAL_ERROR "${SCENARIO} must pin these keys: ${missing} (docs/golden-files.md)")
+  message(FATAL_ERROR "${SCENARIO} must pin these keys: ${missing} (docs/dev/golden-files.md)")
 endif()
 if(NOT EXISTS "${SOURCE_DIR}/${GOLDEN}")
   message(FATAL_ERROR "golden file ${GOLDEN} is missing: create it with scripts/regenerate-golden "
-                      "(docs/golden-files.md)")
+                      "(docs/dev/golden-files.md)")
 endif()
 file(SIZE "${SOURCE_DIR}/${GOLDEN}" bytes)
 if(bytes GREATER max_bytes)
@@ -53,5 +53,5 @@ message("${out}${err}")
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "the run of ${SCENARIO} no longer matches ${GOLDEN} (fresh CSV kept: ${fresh}).\n"
                       "If the change is intended, regenerate with scripts/regenerate-golden and say why in the "
-                      "commit (docs/golden-files.md, \"When regenerating is legitimate\").")
+                      "commit (docs/dev/golden-files.md, \"When regenerating is legitimate\").")
 endif()

@@ -1,7 +1,7 @@
 # Lint as ctest entries (label `lint`), with NLHINF_LINT=ON (the clang preset, so the gcc builds
 # stay as fast as they were): the clang-format check of every C++ file and clang-tidy over the
 # public headers. Each is added when its tool is found (scripts/install-deps installs both); see
-# docs/static-analysis.md.
+# docs/dev/static-analysis.md.
 find_program(NLHINF_CLANG_FORMAT NAMES clang-format clang-format-14 DOC "clang-format for the lint tests")
 if(NLHINF_CLANG_FORMAT)
   add_test(NAME "lint: every C++ file is formatted as .clang-format says (scripts/check-format)"
@@ -19,12 +19,14 @@ if(NOT NLHINF_CLANG_TIDY)
 elseif(NOT CMAKE_EXPORT_COMPILE_COMMANDS)
   message(STATUS "nlhinf: CMAKE_EXPORT_COMPILE_COMMANDS is OFF: no clang-tidy check")
 else()
-  # clang-tidy's translation unit: every public header, then each header's use_alone file (which
-  # instantiates its templates for double), its local names made unique by macros (the files reuse
-  # nlhinf_use_alone, use, and the test systems Decay and Tiny; a namespace around each file would
-  # not do: explicit instantiations must stay at global scope). One TU parses Eigen, SUNDIALS and NLopt once instead of 47 times (the header programs
-  # of tests/proofs): the same code checked in 1/10 of the time. An object library outside `all`,
-  # so it is in compile_commands.json without being built.
+  # clang-tidy's translation unit: every public header (the glob below: a new header is listed
+  # without touching this file), then each header's use_alone file (which instantiates its
+  # templates for double), its local names made unique by macros (the files reuse
+  # nlhinf_use_alone, use, and the small models of a concept Decay and Tiny; their static helpers
+  # are named use_<header>; a namespace around each file would not do: explicit instantiations must
+  # stay at global scope). One TU parses Eigen, SUNDIALS and NLopt once instead of once per header
+  # (the header programs of tests/proofs): the same code checked in 1/10 of the time. An object
+  # library outside `all`, so it is in compile_commands.json without being built.
   file(GLOB_RECURSE _tidy_headers CONFIGURE_DEPENDS RELATIVE "${PROJECT_SOURCE_DIR}/include"
        "${PROJECT_SOURCE_DIR}/include/nlhinf/*.hpp")
   list(SORT _tidy_headers)

@@ -6,6 +6,9 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <string>
+#include <type_traits>
 
 #include "proof_fixtures.hpp"
 
@@ -24,7 +27,7 @@ struct NormalizedF16 {
   MassProperties<S> body;
   Trim<S> trim;
   NormalizedF16() {
-    const auto n = Normalization<S>::create(fx::f16<S>(), S(500)).value;
+    const auto n = Normalization<S>::create(fx::f16<S>(), S(500)).value();
     body = n.normalize(fx::f16<S>());
     trim = n.normalize(fx::f16_trim<S>());
   }
@@ -33,6 +36,13 @@ struct NormalizedF16 {
 template <class S>
 bool finite(S x) {
   return std::isfinite(x);
+}
+
+/// A Result to assign to inside an armed window (Result has no default constructor: it is a value
+/// or a failure).
+template <class T>
+Result<T> unset() {
+  return Status::non_finite_input;
 }
 
 }  // namespace

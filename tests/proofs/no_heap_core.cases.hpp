@@ -11,7 +11,9 @@ TEMPLATE_TEST_CASE("core: mass properties and normalization allocate nothing", "
 
   Matrix3<S> im;
   NLHINF_CHECK_NO_HEAP(im = inertia_matrix(printed));
-  Result<MassProperties<S>> body, from_matrix, negative, asymmetric, singular, not_finite;
+  using Body = MassProperties<S>;
+  Result<Body> body = unset<Body>(), from_matrix = unset<Body>(), negative = unset<Body>(), asymmetric = unset<Body>(),
+               singular = unset<Body>(), not_finite = unset<Body>(), ill_conditioned = unset<Body>();
   NLHINF_CHECK_NO_HEAP(body = MassProperties<S>::create(S(636.6), printed));
   NLHINF_CHECK_NO_HEAP(from_matrix = MassProperties<S>::create(S(636.6), im));
   NLHINF_CHECK_NO_HEAP(negative = MassProperties<S>::create(S(-1), im));
@@ -20,30 +22,39 @@ TEMPLATE_TEST_CASE("core: mass properties and normalization allocate nothing", "
   NLHINF_CHECK_NO_HEAP(asymmetric = MassProperties<S>::create(S(1), skew));
   NLHINF_CHECK_NO_HEAP(singular = MassProperties<S>::create(S(1), Matrix3<S>::Zero().eval()));
   NLHINF_CHECK_NO_HEAP(not_finite = MassProperties<S>::create(nan, im));
+  const Matrix3<S> needle = Vector3<S>(S(1), S(1), S(1e-16)).asDiagonal();  // λmin/λmax below 16 ε
+  NLHINF_CHECK_NO_HEAP(ill_conditioned = MassProperties<S>::create(S(1), needle));
   REQUIRE(body.ok());
   CHECK(from_matrix.ok());
-  CHECK(negative.status == Status::non_positive_mass);
-  CHECK(asymmetric.status == Status::inertia_not_symmetric);
-  CHECK(singular.status == Status::inertia_not_positive_definite);
-  CHECK(not_finite.status == Status::non_finite_input);
+  CHECK(negative.status() == Status::non_positive_mass);
+  CHECK(asymmetric.status() == Status::inertia_not_symmetric);
+  CHECK(singular.status() == Status::inertia_not_positive_definite);
+  CHECK(not_finite.status() == Status::non_finite_input);
+  CHECK(ill_conditioned.status() == Status::inertia_ill_conditioned);
 
   S norm = 0, radius = 0;
-  NLHINF_CHECK_NO_HEAP(norm = body.value.inertia_norm(); radius = body.value.radius_of_gyration());
+  NLHINF_CHECK_NO_HEAP(norm = body.value().inertia_norm(); radius = body.value().radius_of_gyration());
   CHECK(norm == Approx(S(63117.98)).epsilon(1e-5));
   CHECK(radius > S(0));
 
-  Result<Normalization<S>> scale, zero_speed;
-  NLHINF_CHECK_NO_HEAP(scale = Normalization<S>::create(body.value, S(500)));
-  NLHINF_CHECK_NO_HEAP(zero_speed = Normalization<S>::create(body.value, S(0)));
+  using Scales = Normalization<S>;
+  Result<Scales> scale = unset<Scales>(), zero_speed = unset<Scales>(), with_trim = unset<Scales>(),
+                 tiny = unset<Scales>();
+  NLHINF_CHECK_NO_HEAP(scale = Normalization<S>::create(body.value(), S(500)));
+  NLHINF_CHECK_NO_HEAP(zero_speed = Normalization<S>::create(body.value(), S(0)));
+  NLHINF_CHECK_NO_HEAP(with_trim = Normalization<S>::create(body.value(), fx::f16_trim<S>(), S(500)));
+  NLHINF_CHECK_NO_HEAP(tiny = Normalization<S>::create(body.value(), std::numeric_limits<S>::denorm_min()));
   REQUIRE(scale.ok());
-  CHECK(zero_speed.status == Status::non_positive_speed);
+  CHECK(zero_speed.status() == Status::non_positive_speed);
+  CHECK(with_trim.ok());
+  CHECK(tiny.status() == Status::scale_not_representable);
 
-  const Normalization<S>& n = scale.value;
+  const Normalization<S>& n = scale.value();
   MassProperties<S> unit_body;
   Trim<S> unit_trim;
   ControlGains<S> barred, physical;
   S factors[11] = {};
-  NLHINF_CHECK_NO_HEAP(unit_body = n.normalize(body.value));
+  NLHINF_CHECK_NO_HEAP(unit_body = n.normalize(body.value()));
   NLHINF_CHECK_NO_HEAP(unit_trim = n.normalize(fx::f16_trim<S>()));
   NLHINF_CHECK_NO_HEAP(barred = n.normalize(fx::paper_gains<S>()));
   NLHINF_CHECK_NO_HEAP(physical = n.to_physical(barred));
@@ -73,6 +84,10 @@ TEMPLATE_TEST_CASE("core: rigid-body dynamics, trim and linearization allocate n
   bool finite = false;
   NLHINF_CHECK_NO_HEAP(total = total_dynamics(body, trim.velocity, trim.body_rate, force, moment));
   NLHINF_CHECK_NO_HEAP(perturbation = perturbation_dynamics(body, trim, sigma, omega, force, moment));
+  RigidBodyRates<S> regrouped;
+  NLHINF_CHECK_NO_HEAP(const PerturbationDynamics<S> eq14(body, trim); regrouped = eq14(sigma, omega, force, moment));
+  CHECK(regrouped.velocity.cwiseEqual(perturbation.velocity).all());
+  CHECK(regrouped.body_rate.cwiseEqual(perturbation.body_rate).all());
   NLHINF_CHECK_NO_HEAP(u0 = trim_force(body, trim));
   NLHINF_CHECK_NO_HEAP(m0 = trim_moment(body, trim));
   NLHINF_CHECK_NO_HEAP(lin = linearize(body, trim));
@@ -100,7 +115,11 @@ TEMPLATE_TEST_CASE("core: attitude (Euler 3-2-1, quaternion, DCM, geodesic metri
   Euler321<S> back;
   Matrix3<S> dcm_euler, dcm_quaternion;
   S d_quaternion = -1, d_matrix = -1;
-  Result<Quaternion<S>> unit, zero, not_finite;
+  using Q = Quaternion<S>;
+  Result<Q> unit = unset<Q>(), zero = unset<Q>(), not_finite = unset<Q>();
+  Quaternion<S> from_degrees;
+  NLHINF_CHECK_NO_HEAP(from_degrees = quaternion_from_euler_degrees(Vector3<S>(S(30), S(-10), S(20))));
+  CHECK(from_degrees.allFinite());
   NLHINF_CHECK_NO_HEAP(identity = identity_quaternion<S>());
   NLHINF_CHECK_NO_HEAP(q = quaternion_from_euler(angles));
   NLHINF_CHECK_NO_HEAP(back = euler_from_quaternion(q));
@@ -119,8 +138,8 @@ TEMPLATE_TEST_CASE("core: attitude (Euler 3-2-1, quaternion, DCM, geodesic metri
   CHECK(dq.allFinite());
   CHECK(d_quaternion == Approx(d_matrix).margin(1e-3));
   CHECK(unit.ok());
-  CHECK(zero.status == Status::zero_quaternion);
-  CHECK(not_finite.status == Status::zero_quaternion);
+  CHECK(zero.status() == Status::zero_quaternion);
+  CHECK(not_finite.status() == Status::zero_quaternion);
 }
 
 TEMPLATE_TEST_CASE("core: weights, gains, HJPDI, certificates and Schur test allocate nothing", "[no-heap]",
@@ -137,6 +156,14 @@ TEMPLATE_TEST_CASE("core: weights, gains, HJPDI, certificates and Schur test all
   NLHINF_CHECK_NO_HEAP(bad_status = validate(bad));
   NLHINF_CHECK_NO_HEAP(coefficient = w.hjpdi_coefficient(); factor = w.bound_factor());
   NLHINF_CHECK_NO_HEAP(c_eta = attitude_gain_eta(fx::paper_gains<S>(), w));
+  Status weight = Status::ok, gains_ok = Status::non_finite_input, gain_refused = Status::ok;
+  const ControlGains<S> no_c_omega{S(1), S(0), S(1)};
+  NLHINF_CHECK_NO_HEAP(weight = validate_weight(S(-1)));
+  NLHINF_CHECK_NO_HEAP(gains_ok = validate(no_c_omega, GainSet{true, false, true}));
+  NLHINF_CHECK_NO_HEAP(gain_refused = validate(no_c_omega, GainSet{true, true, true}));
+  CHECK(weight == Status::non_positive_weight);
+  CHECK(gains_ok == Status::ok);
+  CHECK(gain_refused == Status::non_positive_gain);
   NLHINF_CHECK_NO_HEAP(text = describe(Status::gamma_not_above_rho_u));
   CHECK(ok_status == Status::ok);
   CHECK(bad_status == Status::gamma_not_above_rho_u);
@@ -165,6 +192,14 @@ TEMPLATE_TEST_CASE("core: weights, gains, HJPDI, certificates and Schur test all
   NLHINF_CHECK_NO_HEAP(t9 = schur_complement_test<6>(m9); nd9 = t9.negative_definite());
   NLHINF_CHECK_NO_HEAP(t_indefinite = schur_complement_test<3>(indefinite);
                        nd_indefinite = t_indefinite.negative_definite());
+  CertificateGroups<S> groups;
+  S lambda_groups = 0;
+  NLHINF_CHECK_NO_HEAP(groups.add(S(-2), S(1), S(0), S(0)); groups.add(S(-1), S(0), S(1), S(0), false);
+                       lambda_groups = groups.lambda_max());
+  CHECK(lambda_groups == S(-1));
+  detail::SymmetricEigenSystem<S, 6> system;
+  NLHINF_CHECK_NO_HEAP(system = detail::symmetric_eigen_system(m6));
+  CHECK(system.values(5) == Approx(c6.lambda_max));
   CHECK(c6.negative_definite());
   CHECK(c9.negative_definite());
   CHECK(std::isnan(c_nan.lambda_max));
@@ -177,4 +212,42 @@ TEMPLATE_TEST_CASE("core: weights, gains, HJPDI, certificates and Schur test all
   S lhs = 0;
   NLHINF_CHECK_NO_HEAP(lhs = hjpdi_left_hand_side<S, 6, 6>(gradient, drift, g, g, S(1), w));
   CHECK(std::isfinite(lhs));
+}
+
+TEMPLATE_TEST_CASE(
+    "core: Result, constants, phi-functions, matrix exponential and held-input discretization allocate nothing",
+    "[no-heap]", NLHINF_PROOF_SCALAR) {
+  using S = TestType;
+  // Result: a value, or a status and no value (std::optional inside: no heap).
+  Result<Matrix6<S>> made = unset<Matrix6<S>>(), refused = unset<Matrix6<S>>();
+  S trace = 0;
+  NLHINF_CHECK_NO_HEAP(made = Matrix6<S>(Matrix6<S>::Identity()); refused = Status::non_positive_mass;
+                       trace = made.ok() ? made.value().trace() : S(0));
+  CHECK(trace == S(6));
+  CHECK(refused.status() == Status::non_positive_mass);
+  CHECK_FALSE(refused.ok());
+  S pi = 0, degrees = 0;
+  NLHINF_CHECK_NO_HEAP(pi = Constants<S>::pi(); degrees = Constants<S>::degrees_per_radian());
+  CHECK(pi * degrees == Approx(S(180)));
+
+  // φ0..φ3 of a 12×12 matrix (the size of the Dryden loop's linear block), e^X, and Φ, Γ.
+  Matrix<S, 12, 12> x = Matrix<S, 12, 12>::Identity() * S(-0.3);
+  x(0, 11) = S(2);
+  PhiFunctions<S, 12, 3> phi;
+  Matrix<S, 12, 12> e;
+  NLHINF_CHECK_NO_HEAP(phi = phi_functions<3>(x));
+  NLHINF_CHECK_NO_HEAP(e = matrix_exponential(x));
+  REQUIRE(phi.finite);
+  CHECK(phi.at_full[0].cwiseEqual(e).all());  // one implementation
+  CHECK(phi.at_half[3].allFinite());
+  HeldInputDiscretization<S, 8, 4> held;
+  const Matrix<S, 8, 8> a = Matrix<S, 8, 8>::Identity() * S(-1);
+  const Matrix<S, 8, 4> b = Matrix<S, 8, 4>::Ones();
+  NLHINF_CHECK_NO_HEAP(held = discretize_held_input(a, b, S(0.01)));
+  CHECK(held.phi.allFinite());
+  CHECK(held.gamma.allFinite());
+  Matrix<S, 12, 12> with_nan = x;
+  with_nan(3, 4) = std::numeric_limits<S>::quiet_NaN();
+  NLHINF_CHECK_NO_HEAP(phi = phi_functions<3>(with_nan));
+  CHECK_FALSE(phi.finite);
 }

@@ -23,7 +23,7 @@ TEMPLATE_TEST_CASE("gust: Philox, NormalStream and HeldNoiseSource allocate noth
   for (const double d : draws) CHECK(std::isfinite(d));
 
   DrydenParameters<S> p{S(500), S(1750), S(21), S(30)};
-  const DrydenFilter<S> f = DrydenFilter<S>::create(p, S(0.01)).value;
+  const DrydenFilter<S> f = DrydenFilter<S>::create(p, S(0.01)).value();
   typename DrydenFilter<S>::Noise n = DrydenFilter<S>::Noise::Zero();
   NLHINF_CHECK_NO_HEAP(HeldNoiseSource<DrydenFilter<S>> source(7, 1, f); n = source.next(); n += source.next());
   CHECK(n.allFinite());
@@ -47,12 +47,15 @@ TEMPLATE_TEST_CASE("gust: matrix exponential, Dryden and Gauss-Markov filters al
   CHECK(held.gamma.allFinite());
 
   const DrydenParameters<S> p{S(500), S(1750), thunderstorm_intensity(S(1750), UnitSystem::imperial), S(30)};
-  Result<Dryden> made, hover;
+  const DrydenParameters<S> at_hover{S(0), S(1750), S(21), S(30)};
+  // Made once outside the armed window, then again inside it (a Result holds a value or a status;
+  // starting from a made one keeps gcc's -Wmaybe-uninitialized quiet about the assignment).
+  Result<Dryden> made = Dryden::create(p, S(0.01)), hover = Dryden::create(at_hover, S(0.01));
   NLHINF_CHECK_NO_HEAP(made = Dryden::create(p, S(0.01)));
-  NLHINF_CHECK_NO_HEAP(hover = Dryden::create(DrydenParameters<S>{S(0), S(1750), S(21), S(30)}, S(0.01)));
+  NLHINF_CHECK_NO_HEAP(hover = Dryden::create(at_hover, S(0.01)));
   REQUIRE(made.ok());
-  CHECK(hover.status == Status::non_positive_speed);
-  const Dryden& f = made.value;
+  CHECK(hover.status() == Status::non_positive_speed);
+  const Dryden& f = made.value();
   typename Dryden::State state = Dryden::State::Ones(), dx, next;
   const typename Dryden::Noise n = Dryden::Noise::Ones();
   typename Dryden::Output y;
@@ -70,14 +73,15 @@ TEMPLATE_TEST_CASE("gust: matrix exponential, Dryden and Gauss-Markov filters al
   GaussMarkovParameters<S> gp;
   gp.intensity.setOnes();
   gp.correlation_time.setOnes();
-  Result<GaussMarkov> gm, bad;
+  Result<GaussMarkov> gm = GaussMarkov::create(gp, S(0.01)), bad = GaussMarkov::create(gp, S(0));
   NLHINF_CHECK_NO_HEAP(gm = GaussMarkov::create(gp, S(0.01)));
   NLHINF_CHECK_NO_HEAP(bad = GaussMarkov::create(gp, S(0)));
   REQUIRE(gm.ok());
-  CHECK(bad.status == Status::non_positive_sample_time);
+  CHECK(bad.status() == Status::non_positive_sample_time);
   typename GaussMarkov::State gs = GaussMarkov::State::Ones(), gdx, gnext;
   typename GaussMarkov::Output gy;
-  NLHINF_CHECK_NO_HEAP(gdx = gm.value.derivative(gs, gs); gy = gm.value.output(gs); gnext = gm.value.step(gs, gs));
+  NLHINF_CHECK_NO_HEAP(gdx = gm.value().derivative(gs, gs); gy = gm.value().output(gs);
+                       gnext = gm.value().step(gs, gs));
   CHECK(gdx.allFinite());
   CHECK(gy.allFinite());
   CHECK(gnext.allFinite());

@@ -1,27 +1,30 @@
 #pragma once
-// No-heap proof, control/sampled_controller.hpp: the flight-software controller of every mode
-// allocates nothing: create (success and refusal), update (clean, saturated, rejected, rescaled
-// quaternion), compute, reset. Included by no_heap_<scalar>.test.cpp with NLHINF_PROOF_SCALAR
-// defined; tests/control/sampled_controller.test.cpp holds the correctness tests.
+// No-heap proof, control/sampled_controller.hpp: the flight-software controller of every registered
+// mode allocates nothing: create (success and refusal), update (clean, saturated, rejected,
+// rescaled quaternion), compute, reset. Included by no_heap_<scalar>.test.cpp with
+// NLHINF_PROOF_SCALAR defined; tests/control/sampled_controller.test.cpp holds the correctness tests.
 #include "no_heap_common.hpp"
 
 namespace {
-/// Runs every entry point of a sampled controller of `mode` under the heap detector.
-template <class Controller, class Mode>
-void sampled_controller_allocates_nothing(const Mode& mode, const Trim<typename Controller::Scalar>& trim) {
+/// Runs every entry point of the sampled controller of `mode` under the heap detector.
+template <class Mode>
+void sampled_controller_allocates_nothing(const Mode& mode) {
+  using Controller = SampledController<Mode>;
   using S = typename Controller::Scalar;
+  INFO("mode " << ModeProperties<Mode>::name);
+  const Trim<S>& trim = mode.trim();
   SaturationLimits<S> limits;
   limits.force = Vector3<S>::Constant(S(1e-3));
   limits.moment = Vector3<S>::Constant(S(1e-3));
   SaturationLimits<S> bad = limits;
   bad.moment(1) = S(0);
 
-  Result<Controller> made, refused;
+  Result<Controller> made = unset<Controller>(), refused = unset<Controller>();
   NLHINF_CHECK_NO_HEAP(made = Controller::create(mode, limits));
   NLHINF_CHECK_NO_HEAP(refused = Controller::create(mode, bad));
   REQUIRE(made.ok());
-  CHECK(refused.status == Status::non_positive_limit);
-  Controller& c = made.value;
+  CHECK(refused.status() == Status::non_positive_limit);
+  Controller& c = made.value();
 
   Measurement<S> m;
   m.velocity = trim.velocity + Vector3<S>(S(0.1), S(-0.05), S(0.02));
@@ -41,6 +44,7 @@ void sampled_controller_allocates_nothing(const Mode& mode, const Trim<typename 
   CHECK(rejected.status.rejected());
   CHECK(rejected.stacked() == clean.stacked());
   CHECK(rescaled.stacked().allFinite());
+  CHECK(rescaled.status.renormalized() == Controller::uses_attitude);
   CHECK(pure.stacked().allFinite());
   CHECK(c.consecutive_rejections() == 0);
 }
@@ -49,20 +53,17 @@ void sampled_controller_allocates_nothing(const Mode& mode, const Trim<typename 
 TEMPLATE_TEST_CASE("control: the sampled-data controller of every mode allocates nothing", "[no-heap]",
                    NLHINF_PROOF_SCALAR) {
   using S = TestType;
-  const NormalizedF16<S> f16;
   const DesignWeights<S> w = fx::paper_weights<S>();
-  Trim<S> level = f16.trim;
-  level.body_rate.setZero();
-  const Trim<S> hover{};
-  const MassProperties<S> lynx = fx::lynx<S>();
-  sampled_controller_allocates_nothing<SampledVelocityBodyRateController<S>>(
-      VelocityBodyRateMode<S>::create(f16.body, f16.trim, w, fx::stabilizing_gains<S>()).value, f16.trim);
-  sampled_controller_allocates_nothing<SampledVelocityAttitudeController<S>>(
-      VelocityAttitudeMode<S>::create(f16.body, level, w, fx::stabilizing_gains<S>()).value, level);
-  sampled_controller_allocates_nothing<SampledHoverController<S>>(
-      HoverMode<S>::create(lynx, w, fx::stabilizing_gains<S>()).value, hover);
-  sampled_controller_allocates_nothing<SampledHoverVelocityController<S>>(
-      HoverVelocityLoop<S>::create(lynx, w, fx::stabilizing_gains<S>()).value, hover);
-  sampled_controller_allocates_nothing<SampledHoverAttitudeController<S>>(
-      HoverAttitudeLoop<S>::create(lynx, w, fx::stabilizing_gains<S>()).value, hover);
+  int controllers = 0;
+  for_each_mode([&](auto tag) {  // every registered mode, at a problem it accepts
+    using Mode = typename decltype(tag)::template type<S>;
+    const fx::NormalizedVehicle<S> v = fx::vehicle_for<Mode>();
+    const Result<Mode> mode = Mode::create(v.body, v.trim, w, fx::stabilizing_gains<S>());
+    REQUIRE(mode.ok());
+    sampled_controller_allocates_nothing(mode.value());
+    ++controllers;
+  });
+  CHECK(controllers == int(ModeId::count()));
+  // The aliases name the same controllers.
+  static_assert(std::is_same_v<SampledHoverVelocityController<S>, SampledController<HoverVelocityOnlyMode<S>>>);
 }

@@ -13,7 +13,7 @@ nlhinf::InertiaComponents<S> f16_inertia() {
 /// F-16 mass properties: m_s = 636.6 slug.
 template <class S>
 nlhinf::MassProperties<S> f16() {
-  return nlhinf::MassProperties<S>::create(S(636.6), f16_inertia<S>()).value;
+  return nlhinf::MassProperties<S>::create(S(636.6), f16_inertia<S>()).value();
 }
 /// DRA Research Lynx ZD559 (Sec. VII, Fig. 7): 295.6 slug, Ixx 2041.1, Iyy 10 256.42, Izz 9005.61,
 /// Ixz −1500.9 slug·ft².
@@ -21,7 +21,7 @@ template <class S>
 nlhinf::MassProperties<S> lynx() {
   return nlhinf::MassProperties<S>::create(
              S(295.6), nlhinf::InertiaComponents<S>{S(2041.1), S(10256.42), S(9005.61), S(0), S(-1500.9), S(0)})
-      .value;
+      .value();
 }
 /// F-16 trim: Σ0 = [500, 20, 2] ft/s, Ω0 = [0.1, 0.1, 0.1] rad/s.
 template <class S>
@@ -42,6 +42,27 @@ nlhinf::ControlGains<S> paper_gains() {
 template <class S>
 nlhinf::ControlGains<S> stabilizing_gains() {
   return nlhinf::ControlGains<S>{S(2), S(12), S(8)};
+}
+
+/// A vehicle and a trim in normalized units (Sec. VII.B).
+template <class S>
+struct NormalizedVehicle {
+  nlhinf::MassProperties<S> body;
+  nlhinf::Trim<S> trim;
+};
+/// The normalized vehicle and trim of a problem `Mode` accepts (its trim rule of Sec. III): the
+/// F-16 at its trim (any trim), the F-16 with Ω0 = 0 (zero body rate), the Lynx in hover with the
+/// scenarios' 715 ft/s reference speed (hover).
+template <class Mode>
+NormalizedVehicle<typename Mode::State::Scalar> vehicle_for() {
+  using S = typename Mode::State::Scalar;
+  constexpr nlhinf::TrimRequirement requirement = nlhinf::ModeProperties<Mode>::trim;
+  const nlhinf::MassProperties<S> body = requirement == nlhinf::TrimRequirement::hover ? lynx<S>() : f16<S>();
+  nlhinf::Trim<S> trim = requirement == nlhinf::TrimRequirement::hover ? nlhinf::Trim<S>{} : f16_trim<S>();
+  if (requirement == nlhinf::TrimRequirement::zero_body_rate) trim.body_rate.setZero();
+  const S speed = requirement == nlhinf::TrimRequirement::hover ? S(715) : S(500);
+  const nlhinf::Normalization<S> n = nlhinf::Normalization<S>::create(body, trim, speed).value();
+  return NormalizedVehicle<S>{n.normalize(body), n.normalize(trim)};
 }
 
 }  // namespace nlhinf_proofs::fixtures

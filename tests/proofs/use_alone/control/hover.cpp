@@ -3,3 +3,4 @@
 template class nlhinf::HoverAttitudeLoop<double>;
 template class nlhinf::HoverVelocityLoop<double>;
 template class nlhinf::HoverMode<double>;
+template struct nlhinf::ModeProperties<nlhinf::HoverMode<double>>;

@@ -1,5 +1,7 @@
 #include <nlhinf/core/attitude.hpp>
 
+template struct nlhinf::Euler321<double>;
+
 namespace nlhinf_use_alone {
 template <class S>
 void use() {
@@ -13,6 +15,7 @@ void use() {
   (void)nlhinf::quaternion_rate(q, w);
   (void)nlhinf::geodesic_distance(q);
   (void)nlhinf::normalize_quaternion(q);
+  (void)nlhinf::quaternion_from_euler_degrees(w);
 }
 }  // namespace nlhinf_use_alone
 

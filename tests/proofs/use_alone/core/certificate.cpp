@@ -1,5 +1,9 @@
 #include <nlhinf/core/certificate.hpp>
 
+template struct nlhinf::CertificateGroups<double>;
+template struct nlhinf::Certificate<double, 6>;
+template struct nlhinf::SchurComplementTest<double>;
+
 namespace nlhinf_use_alone {
 template <class S>
 void use() {
@@ -9,6 +13,10 @@ void use() {
   (void)nlhinf::make_certificate(m9).negative_definite();
   (void)nlhinf::schur_complement_test<3>(m6).negative_definite();
   (void)nlhinf::schur_complement_test<6>(m9).negative_definite();
+  nlhinf::CertificateGroups<S> g;
+  g.add(S(-1), S(1), S(2), S(3));
+  g.add(S(-2), S(0), S(0), S(0), false);
+  (void)g.lambda_max();
 }
 }  // namespace nlhinf_use_alone
 

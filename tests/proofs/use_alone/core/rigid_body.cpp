@@ -1,6 +1,8 @@
 #include <nlhinf/core/rigid_body.hpp>
 
 template struct nlhinf::Trim<double>;
+template class nlhinf::PerturbationDynamics<double>;
+template struct nlhinf::Linearization<double>;
 
 namespace nlhinf_use_alone {
 template <class S>
@@ -12,6 +14,7 @@ void use() {
   (void)nlhinf::trim_force(body, trim);
   (void)nlhinf::trim_moment(body, trim);
   (void)nlhinf::perturbation_dynamics(body, trim, v, v, v, v);
+  (void)nlhinf::PerturbationDynamics<S>(body, trim)(v, v, v, v);
   (void)nlhinf::linearize(body, trim);
 }
 }  // namespace nlhinf_use_alone

@@ -6,6 +6,7 @@ namespace nlhinf_use_alone {
 template <class S>
 void use() {
   (void)nlhinf::validate(nlhinf::DesignWeights<S>{});
+  (void)nlhinf::validate_weight(S(1));
 }
 }  // namespace nlhinf_use_alone
 
