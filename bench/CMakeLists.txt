@@ -1,9 +1,8 @@
 # Google Benchmark programs (measured by hand, never timed in the test run): cmake --workflow
-# --preset bench, then build/bench/bench/<name>; docs/performance.md. Every bench/*.bench.cpp
+# --preset bench, then build/bench/bench/<name>; docs/dev/performance.md. Every bench/*.bench.cpp
 # becomes one program linking every component.
 find_package(benchmark 1.7 REQUIRED CONFIG)
 file(GLOB nlhinf_benchmarks CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.bench.cpp")
-
 # Smoke runs (only when the tests are built too): every program under ctest, label `bench`, each
 # selected benchmark for one iteration (--benchmark_min_time=0: Google Benchmark 1.7 takes seconds
 # as a plain number), so a program that crashes, throws or reports an error fails the test. Times

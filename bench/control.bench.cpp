@@ -1,8 +1,10 @@
-// The control laws and certificates of every mode, double and float (issue 7):
-//   - BM_Law<…>: one evaluation of the law as the simulator calls it, sim::*Law::control(σ, ω, q)
-//     (include/nlhinf/sim/closed_loop.hpp): Eq. (31) mode 1, Eq. (45) mode 2, Eqs. (52) + (48)
-//     hover, Eq. (52) with u_ω = 0 hover_velocity_only. Target: mode 2 double ≤ 20 ns, 0 allocations.
-//   - BM_ModeControl<…>: the same through the mode class, Mode::control(x) on the mode's own state.
+// The control laws and certificates of every mode, double and float:
+//   - BM_Law<Mode>: one evaluation of the law as the closed loop calls it,
+//     mode.control(Mode::state(deviation)) (ClosedLoop::control, include/nlhinf/sim/closed_loop.hpp):
+//     Eq. (31) mode 1, Eq. (45) mode 2, Eqs. (52) + (48) hover, Eq. (52) with u_ω = 0
+//     hover_velocity_only. Target: mode 2 double ≤ 20 ns, 0 allocations.
+//   - BM_ModeControl<…>: Mode::control(x) on the mode's own state, prebuilt (hover_velocity_only:
+//     its velocity loop, HoverVelocityLoop, on σ).
 //   - BM_Certificate<…>: certificate() of each mode: M of Eq. (28) (mode 1), A of Eq. (42) (mode 2,
 //     hover) or A11 of Eq. (42) (hover velocity loop) and its largest eigenvalue.
 //
@@ -27,12 +29,10 @@
 #include <cstdlib>
 #include <new>
 #include <type_traits>
+#include <vector>
 
-#include <nlhinf/control/hover.hpp>
-#include <nlhinf/control/velocity_attitude.hpp>
-#include <nlhinf/control/velocity_body_rate.hpp>
+#include <nlhinf/control/modes.hpp>
 #include <nlhinf/design.hpp>
-#include <nlhinf/sim/closed_loop.hpp>
 
 // ---- the allocation counters ------------------------------------------------------------------
 namespace {
@@ -148,30 +148,30 @@ struct ModeData {
   ControlGains<double> gains;
 };
 
-ModeData mode_data(DesignMode mode) {
+ModeData mode_data(ModeId mode) {
   ModeData d;
   double reference_speed = 500;
-  if (mode == DesignMode::velocity_body_rate || mode == DesignMode::velocity_attitude) {
+  if (mode == ModeId::of<VelocityBodyRateMode>() || mode == ModeId::of<VelocityAttitudeMode>()) {
     // F-16, paper Sec. VII.C (data/vehicles/f16.toml).
     d.body =
-        MassPropertiesd::create(636.6, InertiaComponents<double>{9496.0, 55814.0, 63100.0, 0.0, -982.0, 0.0}).value;
+        MassPropertiesd::create(636.6, InertiaComponents<double>{9496.0, 55814.0, 63100.0, 0.0, -982.0, 0.0}).value();
     d.trim.velocity << 500, 20, 2;
-    if (mode == DesignMode::velocity_body_rate) d.trim.body_rate << 0.1, 0.1, 0.1;
+    if (mode == ModeId::of<VelocityBodyRateMode>()) d.trim.body_rate << 0.1, 0.1, 0.1;
   } else {
     // Lynx, paper Fig. 7 text (data/vehicles/lynx.toml), hover trim.
     d.body =
-        MassPropertiesd::create(295.6, InertiaComponents<double>{2041.1, 10256.42, 9005.61, 0.0, -1500.9, 0.0}).value;
+        MassPropertiesd::create(295.6, InertiaComponents<double>{2041.1, 10256.42, 9005.61, 0.0, -1500.9, 0.0}).value();
     reference_speed = 715;
   }
-  const DesignProblem p = normalized_design_problem(mode, d.body, d.trim, d.weights, reference_speed).value;
-  const Normalizationd n = Normalizationd::create(d.body, reference_speed).value;
+  const DesignProblem p = normalized_design_problem(mode, d.body, d.trim, d.weights, reference_speed).value();
+  const Normalizationd n = Normalizationd::create(d.body, reference_speed).value();
   d.gains = n.to_physical(design_bounds(p, 1.1).gains_bar);
   return d;
 }
 
 template <class S>
 MassProperties<S> cast_body(const MassPropertiesd& b) {
-  return MassProperties<S>::create(S(b.mass()), Matrix3<S>(b.inertia().cast<S>())).value;
+  return MassProperties<S>::create(S(b.mass()), Matrix3<S>(b.inertia().cast<S>())).value();
 }
 template <class S>
 Trim<S> cast_trim(const Trim<double>& t) {
@@ -186,108 +186,82 @@ ControlGains<S> cast_gains(const ControlGains<double>& g, double scale = 1) {
   return ControlGains<S>{S(scale * g.c_sigma), S(scale * g.c_omega), S(scale * g.c_omega_eps)};
 }
 
-/// The mode classes, built from ModeData (gains × scale).
+/// The mode classes, built from ModeData (gains × scale): every registered mode by its create(), and
+/// the hover velocity loop (HoverVelocityLoop, the velocity loop of hover_velocity_only) by its own.
 template <class Mode>
-struct ModeFactory;
-template <class S>
-struct ModeFactory<VelocityBodyRateMode<S>> {
-  static constexpr DesignMode mode = DesignMode::velocity_body_rate;
-  static VelocityBodyRateMode<S> make(const ModeData& d, double scale) {
-    return VelocityBodyRateMode<S>::create(cast_body<S>(d.body), cast_trim<S>(d.trim), cast_weights<S>(d.weights),
-                                           cast_gains<S>(d.gains, scale))
-        .value;
-  }
-};
-template <class S>
-struct ModeFactory<VelocityAttitudeMode<S>> {
-  static constexpr DesignMode mode = DesignMode::velocity_attitude;
-  static VelocityAttitudeMode<S> make(const ModeData& d, double scale) {
-    return VelocityAttitudeMode<S>::create(cast_body<S>(d.body), cast_trim<S>(d.trim), cast_weights<S>(d.weights),
-                                           cast_gains<S>(d.gains, scale))
-        .value;
-  }
-};
-template <class S>
-struct ModeFactory<HoverMode<S>> {
-  static constexpr DesignMode mode = DesignMode::hover;
-  static HoverMode<S> make(const ModeData& d, double scale) {
-    return HoverMode<S>::create(cast_body<S>(d.body), cast_weights<S>(d.weights), cast_gains<S>(d.gains, scale)).value;
+struct ModeFactory {
+  using S = typename Mode::State::Scalar;
+  static ModeId mode() { return ModeId::find(ModeProperties<Mode>::name).value(); }
+  static Mode make(const ModeData& d, double scale) {
+    return Mode::create(cast_body<S>(d.body), cast_trim<S>(d.trim), cast_weights<S>(d.weights),
+                        cast_gains<S>(d.gains, scale))
+        .value();
   }
 };
 template <class S>
 struct ModeFactory<HoverVelocityLoop<S>> {
-  static constexpr DesignMode mode = DesignMode::hover_velocity_only;
+  static ModeId mode() { return ModeId::of<HoverVelocityOnlyMode>(); }
   static HoverVelocityLoop<S> make(const ModeData& d, double scale) {
     return HoverVelocityLoop<S>::create(cast_body<S>(d.body), cast_weights<S>(d.weights), cast_gains<S>(d.gains, scale))
-        .value;
+        .value();
   }
 };
 
 template <class Mode>
 Mode make_mode(double scale = 1) {
-  return ModeFactory<Mode>::make(mode_data(ModeFactory<Mode>::mode), scale);
+  return ModeFactory<Mode>::make(mode_data(ModeFactory<Mode>::mode()), scale);
 }
 
 // ---- the ring of states ----------------------------------------------------------------------
 
 constexpr std::size_t kRing = 64;  // a power of two: index & (kRing − 1)
 
-template <class S>
-struct LoopState {
-  Vector3<S> sigma, omega;
-  Quaternion<S> q;
-};
-
-/// 64 states of the size a gusty flight sees: |σ| ≲ 50 ft/s, |ω| ≲ 0.2 rad/s, random unit q
+/// 64 deviations of the size a gusty flight sees: |σ| ≲ 50 ft/s, |ω| ≲ 0.2 rad/s, random unit q
 /// (a fixed LCG, so every run measures the same inputs).
 template <class S>
-std::array<LoopState<S>, kRing> state_ring() {
+std::array<Deviation<S>, kRing> state_ring() {
   std::uint64_t seed = 0x9E3779B97F4A7C15ull;
   auto uniform = [&seed] {  // in [−1, 1)
     seed = seed * 6364136223846793005ull + 1442695040888963407ull;
     return double(seed >> 11) * 0x1.0p-52 - 1.0;
   };
-  std::array<LoopState<S>, kRing> ring;
+  std::array<Deviation<S>, kRing> ring;
   for (auto& s : ring) {
     for (int i = 0; i < 3; ++i) s.sigma(i) = S(50 * uniform());
     for (int i = 0; i < 3; ++i) s.omega(i) = S(0.2 * uniform());
     Vector<double, 4> q(uniform(), uniform(), uniform(), uniform());
     q /= q.norm();
-    s.q = q.cast<S>();
+    s.attitude = q.cast<S>();
   }
   return ring;
 }
 
-/// The mode's own state vector for (σ, ω, q).
+/// The mode's own state vector of a deviation (the hover velocity loop: σ).
 template <class Mode, class S>
-typename Mode::State mode_state(const LoopState<S>& s) {
-  if constexpr (std::is_same_v<Mode, VelocityBodyRateMode<S>>) {
-    typename Mode::State x;  // segment assignments: see make_attitude_state
-    x.template head<3>() = s.sigma;
-    x.template tail<3>() = s.omega;
-    return x;
-  } else if constexpr (std::is_same_v<Mode, HoverVelocityLoop<S>>) {
-    return s.sigma;
+typename Mode::State mode_state(const Deviation<S>& d) {
+  if constexpr (std::is_same_v<Mode, HoverVelocityLoop<S>>) {
+    return d.sigma;
   } else {
-    return make_attitude_state(s.sigma, s.q, s.omega);
+    return Mode::state(d);
   }
 }
 
 // ---- the benchmarks --------------------------------------------------------------------------
 
-/// The law as ClosedLoop calls it: control(σ, ω, q).
-template <class Law>
+/// The law as ClosedLoop calls it: mode.control(Mode::state(deviation)), the deviation (σ, ω, q)
+/// as the loop's state holds it.
+template <class Mode>
 void BM_Law(benchmark::State& state) {
-  using S = typename Law::Scalar;
-  const Law law(make_mode<typename Law::Mode>());
+  using S = typename Mode::State::Scalar;
+  const Mode mode = make_mode<Mode>();
   const auto ring = state_ring<S>();
   std::size_t i = 0;
   AllocationWatch watch;
   for (auto _ : state) {
-    const Law* l = &law;
-    benchmark::DoNotOptimize(l);  // opaque: the gains are reloaded every iteration
-    const LoopState<S>& s = ring[i++ & (kRing - 1)];
-    const Vector6<S> u = l->control(s.sigma, s.omega, s.q);
+    const Mode* m = &mode;
+    benchmark::DoNotOptimize(m);  // opaque: the gains are reloaded every iteration
+    const Deviation<S>& d = ring[i++ & (kRing - 1)];
+    const Vector6<S> u = m->control(Mode::state(d));
     benchmark::DoNotOptimize(u);
   }
   watch.report(state);
@@ -317,8 +291,9 @@ void BM_ModeControl(benchmark::State& state) {
 template <class Mode>
 void BM_Certificate(benchmark::State& state) {
   constexpr std::size_t kModes = 16;
-  std::array<Mode, kModes> modes;
-  for (std::size_t k = 0; k < kModes; ++k) modes[k] = make_mode<Mode>(1.0 + 0.04 * double(k));
+  std::vector<Mode> modes;  // no default constructor: made one by one
+  modes.reserve(kModes);
+  for (std::size_t k = 0; k < kModes; ++k) modes.push_back(make_mode<Mode>(1.0 + 0.04 * double(k)));
   std::size_t i = 0;
   AllocationWatch watch;
   for (auto _ : state) {
@@ -344,14 +319,14 @@ void BM_AllocationCounterSelfTest(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK_TEMPLATE(BM_Law, sim::VelocityBodyRateLaw<double>);
-BENCHMARK_TEMPLATE(BM_Law, sim::VelocityBodyRateLaw<float>);
-BENCHMARK_TEMPLATE(BM_Law, sim::VelocityAttitudeLaw<double>);
-BENCHMARK_TEMPLATE(BM_Law, sim::VelocityAttitudeLaw<float>);
-BENCHMARK_TEMPLATE(BM_Law, sim::HoverLaw<double>);
-BENCHMARK_TEMPLATE(BM_Law, sim::HoverLaw<float>);
-BENCHMARK_TEMPLATE(BM_Law, sim::HoverVelocityOnlyLaw<double>);
-BENCHMARK_TEMPLATE(BM_Law, sim::HoverVelocityOnlyLaw<float>);
+BENCHMARK_TEMPLATE(BM_Law, VelocityBodyRateMode<double>);
+BENCHMARK_TEMPLATE(BM_Law, VelocityBodyRateMode<float>);
+BENCHMARK_TEMPLATE(BM_Law, VelocityAttitudeMode<double>);
+BENCHMARK_TEMPLATE(BM_Law, VelocityAttitudeMode<float>);
+BENCHMARK_TEMPLATE(BM_Law, HoverMode<double>);
+BENCHMARK_TEMPLATE(BM_Law, HoverMode<float>);
+BENCHMARK_TEMPLATE(BM_Law, HoverVelocityOnlyMode<double>);
+BENCHMARK_TEMPLATE(BM_Law, HoverVelocityOnlyMode<float>);
 
 BENCHMARK_TEMPLATE(BM_ModeControl, VelocityBodyRateMode<double>);
 BENCHMARK_TEMPLATE(BM_ModeControl, VelocityBodyRateMode<float>);

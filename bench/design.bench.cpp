@@ -1,6 +1,6 @@
 // Gain design (nlhinf::design, Sec. VII.D): the time of one complete design — start scan, SLSQP
 // (COBYLA when needed), polishing and the certification with 1000 sampled HJPDI states — for
-// every mode. Target (issue): ≤ 10 ms each. Counters: `lambda_evals`, the certificate eigenvalue
+// every mode. Target: ≤ 10 ms each. Counters: `lambda_evals`, the certificate eigenvalue
 // evaluations per design; `certify_only` isolates the certification's share. The label names the
 // mode and the method that produced the gains (analytic_bounds, closed_form, slsqp, cobyla).
 //
@@ -8,6 +8,7 @@
 //   cmake --build build/bench --target bench_design && build/bench/bench/design
 #include <benchmark/benchmark.h>
 
+#include <cstddef>
 #include <string>
 
 #include <nlhinf/design.hpp>
@@ -17,27 +18,26 @@ namespace {
 using namespace nlhinf;
 
 MassPropertiesd f16() {  // paper Sec. VII.C
-  return MassPropertiesd::create(636.6, InertiaComponents<double>{9496.0, 55814.0, 63100.0, 0.0, -982.0, 0.0}).value;
+  return MassPropertiesd::create(636.6, InertiaComponents<double>{9496.0, 55814.0, 63100.0, 0.0, -982.0, 0.0}).value();
 }
 MassPropertiesd lynx() {  // paper Sec. VII, Fig. 7 text
-  return MassPropertiesd::create(295.6, InertiaComponents<double>{2041.1, 10256.42, 9005.61, 0.0, -1500.9, 0.0}).value;
+  return MassPropertiesd::create(295.6, InertiaComponents<double>{2041.1, 10256.42, 9005.61, 0.0, -1500.9, 0.0})
+      .value();
 }
 
-DesignProblem problem_for(DesignMode mode) {
+/// The shipped scenarios' problem of a mode (its index among the registered modes, the argument of
+/// the benchmarks: 0 velocity_body_rate, 1 velocity_attitude, 2 hover, 3 hover_velocity_only).
+DesignProblem problem_for(ModeId mode) {
   Trim<double> trim;
-  switch (mode) {
-    case DesignMode::velocity_body_rate:
-      trim.velocity << 500, 20, 2;
-      trim.body_rate << 0.1, 0.1, 0.1;
-      return normalized_design_problem(mode, f16(), trim, DesignWeightsd{}, 500).value;
-    case DesignMode::velocity_attitude:
-      trim.velocity << 500, 20, 2;
-      return normalized_design_problem(mode, f16(), trim, DesignWeightsd{}, 500).value;
-    case DesignMode::hover:
-    case DesignMode::hover_velocity_only:
-      return normalized_design_problem(mode, lynx(), trim, DesignWeightsd{}, 715).value;
+  if (mode == ModeId::of<VelocityBodyRateMode>() || mode == ModeId::of<VelocityAttitudeMode>()) {
+    trim.velocity << 500, 20, 2;
+    if (mode == ModeId::of<VelocityBodyRateMode>()) trim.body_rate << 0.1, 0.1, 0.1;
+    return normalized_design_problem(mode, f16(), trim, DesignWeightsd{}, 500).value();
   }
-  return {};
+  return normalized_design_problem(mode, lynx(), trim, DesignWeightsd{}, 715).value();
+}
+DesignProblem problem_for(const benchmark::State& state) {
+  return problem_for(ModeId::at(static_cast<std::size_t>(state.range(0))));
 }
 
 void report(benchmark::State& state, const DesignResult& r) {
@@ -50,31 +50,31 @@ void report(benchmark::State& state, const DesignResult& r) {
 
 /// Argument: the mode; the paper's β = −11.78.
 void BM_min_energy(benchmark::State& state) {
-  const DesignProblem p = problem_for(static_cast<DesignMode>(state.range(0)));
+  const DesignProblem p = problem_for(state);
   DesignResult r;
   for (auto _ : state) {
     r = design_min_energy(p, -11.78);
     benchmark::DoNotOptimize(r);
   }
   report(state, r);
-  state.SetLabel(std::string(name_of(p.mode)) + "/" + name_of(r.solver));
+  state.SetLabel(std::string(p.mode.name()) + "/" + name_of(r.solver));
 }
 
 /// Argument: the mode; J = 9 (feasible for every mode; the paper's 0.0454 is not).
 void BM_max_convergence(benchmark::State& state) {
-  const DesignProblem p = problem_for(static_cast<DesignMode>(state.range(0)));
+  const DesignProblem p = problem_for(state);
   DesignResult r;
   for (auto _ : state) {
     r = design_max_convergence(p, 9.0);
     benchmark::DoNotOptimize(r);
   }
   report(state, r);
-  state.SetLabel(std::string(name_of(p.mode)) + "/" + name_of(r.solver));
+  state.SetLabel(std::string(p.mode.name()) + "/" + name_of(r.solver));
 }
 
 /// The paper's J = 0.0454 for the F-16 (mode 1): infeasible, the boundary infimum λ̄max → 0.25.
 void BM_max_convergence_paper_energy(benchmark::State& state) {
-  const DesignProblem p = problem_for(DesignMode::velocity_body_rate);
+  const DesignProblem p = problem_for(ModeId::of<VelocityBodyRateMode>());
   DesignResult r;
   for (auto _ : state) {
     r = design_max_convergence(p, 0.0454);
@@ -85,30 +85,29 @@ void BM_max_convergence_paper_energy(benchmark::State& state) {
 
 /// Design "bounds" (margin 1.1 × the analytic bounds, then certified): no NLopt, the baseline.
 void BM_bounds(benchmark::State& state) {
-  const DesignProblem p = problem_for(static_cast<DesignMode>(state.range(0)));
+  const DesignProblem p = problem_for(state);
   DesignResult r;
   for (auto _ : state) {
     r = design_bounds(p, 1.1);
     benchmark::DoNotOptimize(r);
   }
   report(state, r);
-  state.SetLabel(std::string(name_of(p.mode)) + "/" + name_of(r.solver));
+  state.SetLabel(std::string(p.mode.name()) + "/" + name_of(r.solver));
 }
 
 /// The certification alone (λmax + 1000 HJPDI samples) at the bounds solution.
 void BM_certify_only(benchmark::State& state) {
-  const DesignProblem p = problem_for(static_cast<DesignMode>(state.range(0)));
+  const DesignProblem p = problem_for(state);
   const ControlGains<double> g = design_bounds(p, 1.1).gains_bar;
   for (auto _ : state) benchmark::DoNotOptimize(certify(p, g, 1000, 1));
-  state.SetLabel(name_of(p.mode));
+  state.SetLabel(p.mode.name());
 }
 
-constexpr int kModes[] = {static_cast<int>(DesignMode::velocity_body_rate),
-                          static_cast<int>(DesignMode::velocity_attitude), static_cast<int>(DesignMode::hover),
-                          static_cast<int>(DesignMode::hover_velocity_only)};
-
+/// Every registered mode with a certificate (open_loop has nothing to design), by index: the same
+/// arguments 0-3 as before the registry.
 void modes(benchmark::internal::Benchmark* b) {
-  for (int m : kModes) b->Arg(m);
+  for (std::size_t i = 0; i < ModeId::count(); ++i)
+    if (has_certificate(ModeId::at(i))) b->Arg(static_cast<int>(i));
   b->Unit(benchmark::kMillisecond);
 }
 

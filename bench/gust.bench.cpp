@@ -17,7 +17,7 @@ using namespace nlhinf;
 /// F-16 thunderstorm gusts: V = 500 ft/s, Lw = 1750 ft, σw = 21 ft/s (Eq. 55), b = 30 ft, Δt = 0.01 s.
 template <class S>
 DrydenFilter<S> f16_filter() {
-  return DrydenFilter<S>::create(DrydenParameters<S>{S(500), S(1750), S(21), S(30)}, S(0.01)).value;
+  return DrydenFilter<S>::create(DrydenParameters<S>{S(500), S(1750), S(21), S(30)}, S(0.01)).value();
 }
 
 void philox_block(benchmark::State& state) {
@@ -80,7 +80,7 @@ void gauss_markov_hold(benchmark::State& state) {
   GaussMarkovParameters<S> p;
   p.intensity.setConstant(S(1));
   p.correlation_time.setConstant(S(1));
-  const GaussMarkovFilter<S> f = GaussMarkovFilter<S>::create(p, S(0.01)).value;
+  const GaussMarkovFilter<S> f = GaussMarkovFilter<S>::create(p, S(0.01)).value();
   HeldNoiseSource<GaussMarkovFilter<S>> noise(1, 0, f);
   typename GaussMarkovFilter<S>::State x = GaussMarkovFilter<S>::State::Zero();
   for (auto _ : state) {
@@ -95,7 +95,8 @@ BENCHMARK_TEMPLATE(gauss_markov_hold, float);
 template <class S>
 void eq56_disturbance(benchmark::State& state) {
   const MassProperties<S> body =
-      MassProperties<S>::create(S(636.6), InertiaComponents<S>{S(9496), S(55814), S(63100), S(0), S(-982), S(0)}).value;
+      MassProperties<S>::create(S(636.6), InertiaComponents<S>{S(9496), S(55814), S(63100), S(0), S(-982), S(0)})
+          .value();
   const Trim<S> trim{Vector3<S>(S(500), S(20), S(2)), Vector3<S>(S(0.1), S(0.1), S(0.1))};
   Vector6<S> gust;
   gust << S(10), S(-5), S(3), S(0.01), S(-0.02), S(0.03);

@@ -1,4 +1,4 @@
-// How cost grows with simulated duration and with sweep size (issue 7; target: linear, R² ≥ 0.99
+// How cost grows with simulated duration and with sweep size (target: linear, R² ≥ 0.99
 // for cost = a + b·size). Two series, each through the same code as the command line:
 //   - BM_RunDuration/<seconds>: `nlhinf run f16_gust_L1750.toml --set simulation.duration=<s>` in
 //     memory (cli::compute_run: closed loop + CSV + the open-loop twin, default rk4_hold), the
@@ -39,7 +39,7 @@ void BM_RunDuration(benchmark::State& state) {
   const cli::Scenario s = cli::load_scenario(kRunScenario, {{"simulation.duration", duration}});
   cli::RunResult r;
   for (auto _ : state) {
-    r = cli::compute_run(s);
+    r = cli::compute_run(s, {});
     benchmark::DoNotOptimize(r.csv.data());
   }
   state.counters["size"] = double(state.range(0));

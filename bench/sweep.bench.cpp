@@ -1,6 +1,6 @@
 // The Fig. 5 sweep of data/scenarios/paper_fig5.toml (3 designs x 25 L_w x 8 seeds x 120 s, each
 // point with its open-loop twin; exponential_rk4, one step per hold) end to end as `nlhinf sweep`
-// computes it (without the file write), at 1 and 2 threads: the issue-5 figures (<= 4 s at
+// computes it (without the file write), at 1 and 2 threads (targets: <= 4 s at
 // --jobs 2, parallel efficiency >= 85 %). Also a 10-point slice for quick runs.
 //   cmake --workflow --preset bench && build/bench/bench/sweep
 #include <benchmark/benchmark.h>
