@@ -140,7 +140,6 @@ void BM_F16DrydenExponentialRk4Gust(benchmark::State& state) {
 }
 BENCHMARK(BM_F16DrydenExponentialRk4Gust)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
-
 /// `nlhinf run f16_gust_L1750.toml --set simulation.method="exponential_rk4"` in memory (closed
 /// loop + CSV + twin, one ETDRK4 step per hold): the 20-ms budget at σ 1.7e-6, ω 5e-4 accuracy.
 void BM_F16DrydenRun60sExponential(benchmark::State& state) {

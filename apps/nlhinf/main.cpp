@@ -82,15 +82,17 @@ int run(int argc, char** argv) {
   unsigned jobs = 0;
   std::string shard;
 
-  CLI::App* check = app.add_subcommand("check", "Validate a scenario (and every point of its [sweep]); prints \"ok\" or every problem");
+  CLI::App* check = app.add_subcommand(
+      "check", "Validate a scenario (and every point of its [sweep]); prints \"ok\" or every problem");
   add_scenario_options(*check, options, false);
   check->callback([&] { nlhinf::cli::run_check(options); });
 
   CLI::App* design = app.add_subcommand(
       "design", "The gains: one CSV row (mode, weights, gains, analytic bounds, lambda_max, J, feasible)");
   add_scenario_options(*design, options, true);
-  design->footer("Designs: given, bounds, min_energy, max_convergence (docs/gain-design.md). Exit 4, with the best\n"
-                 "point still written, when an optimizing design cannot meet its request.");
+  design->footer(
+      "Designs: given, bounds, min_energy, max_convergence (docs/gain-design.md). Exit 4, with the best\n"
+      "point still written, when an optimizing design cannot meet its request.");
   design->callback([&] { nlhinf::cli::run_design(options, std::cerr); });
 
   CLI::App* run_command = app.add_subcommand(
@@ -117,8 +119,8 @@ int run(int argc, char** argv) {
   sweep->footer("On a terminal a progress bar is drawn on stderr. Point order: value, then seed, then design.");
   sweep->callback([&] { nlhinf::cli::run_sweep(options, jobs, shard, std::cerr); });
 
-  CLI::App* linearize = app.add_subcommand(
-      "linearize", "A, B1, B2 of Eq. (15) at the trim, physical units: matrix,row,col,value");
+  CLI::App* linearize =
+      app.add_subcommand("linearize", "A, B1, B2 of Eq. (15) at the trim, physical units: matrix,row,col,value");
   add_scenario_options(*linearize, options, true);
   linearize->callback([&] { nlhinf::cli::run_linearize(options); });
 

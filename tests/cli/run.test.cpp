@@ -141,7 +141,9 @@ TEST_CASE(
   // BDF takes steps set by accuracy: a few hundred (Adams, stability-limited, takes ~5e5).
   CHECK(stiff.statistics.steps < 2000);
   const RunResult adams =
-      compute_run(load_scenario(kScenarios + "multirotor_hover.toml", {{"simulation.method", "\"adams\""}, {"simulation.duration", "0.5"}}), {});
+      compute_run(load_scenario(kScenarios + "multirotor_hover.toml",
+                                {{"simulation.method", "\"adams\""}, {"simulation.duration", "0.5"}}),
+                  {});
   CHECK(adams.statistics.steps > stiff.statistics.steps);  // 0.5 s already costs Adams more steps than BDF's 10 s
   const RunResult printed =
       compute_run(load_scenario(kScenarios + "f16_velocity_body_rate.toml", {{"simulation.duration", "5.0"}}), {});
@@ -155,20 +157,24 @@ TEST_CASE("run: the CSV states its unit system, and the summary gives units") {
   const std::string summary = run_summary(r);
   CHECK_THAT(summary, Catch::Contains("sqrt(ft*lbf)"));
   CHECK_THAT(summary, Catch::Contains("ft/s"));
-  const RunResult si = compute_run(load_scenario(kScenarios + "multirotor_hover.toml", {{"simulation.duration", "0.1"}}), {});
+  const RunResult si =
+      compute_run(load_scenario(kScenarios + "multirotor_hover.toml", {{"simulation.duration", "0.1"}}), {});
   CHECK_THAT(si.csv, Catch::Contains("# units: si (kg, m, s, N, angles in rad)\n"));
   CHECK_THAT(run_summary(si), Catch::Contains("sqrt(N*m)"));
 }
 
-TEST_CASE("run: the open loop integrates the attitude: the spinning F-16 trim turns the body, from initial.attitude_deg") {
+TEST_CASE(
+    "run: the open loop integrates the attitude: the spinning F-16 trim turns the body, from initial.attitude_deg") {
   const Scenario s = load_scenario(std::string(NLHINF_SOURCE_DIR) + "/tests/golden/scenarios/f16_open_loop.toml",
                                    {{"initial.attitude_deg", "[0.0, 0.0, 30.0]"}, {"simulation.duration", "2.0"}});
   const RunResult r = compute_run(s, {});
   const auto rows = data_rows(r.csv);
   REQUIRE(rows.size() > 2);
   // q(0) = the 3-2-1 quaternion of a 30° yaw: η = cos 15°, ε3 = sin 15°.
-  CHECK(std::strtod(rows[0][13].c_str(), nullptr) == Approx(std::cos(15 * nlhinf::Constantsd::pi() / 180)).epsilon(1e-15));
-  CHECK(std::strtod(rows[0][16].c_str(), nullptr) == Approx(std::sin(15 * nlhinf::Constantsd::pi() / 180)).epsilon(1e-15));
+  CHECK(std::strtod(rows[0][13].c_str(), nullptr) ==
+        Approx(std::cos(15 * nlhinf::Constantsd::pi() / 180)).epsilon(1e-15));
+  CHECK(std::strtod(rows[0][16].c_str(), nullptr) ==
+        Approx(std::sin(15 * nlhinf::Constantsd::pi() / 180)).epsilon(1e-15));
   // The trim spins at |Ω0| = 0.173 rad/s: after 2 s the attitude has moved, and stays a unit quaternion.
   const auto& last = rows.back();
   const double eta = std::strtod(last[13].c_str(), nullptr), e1 = std::strtod(last[14].c_str(), nullptr),

@@ -605,9 +605,8 @@ void validate_trim(Reader& r, Scenario& s, bool& trim_ok) {
 void check_mode_trim(Reader& r, const Scenario& s) {
   const Trim<double>& t = s.trim.trim;
   const char* mode = s.controller.mode.name();
-  const TrimRequirement requirement = visit_mode(s.controller.mode, [](auto tag) {
-    return ModeProperties<typename decltype(tag)::template type<double>>::trim;
-  });
+  const TrimRequirement requirement = visit_mode(
+      s.controller.mode, [](auto tag) { return ModeProperties<typename decltype(tag)::template type<double>>::trim; });
   if (validate(t, requirement) == Status::ok) return;
   const Trim<double> velocity_only{t.velocity, Vector3<double>::Zero()};
   const Trim<double> rate_only{Vector3<double>::Zero(), t.body_rate};
@@ -673,8 +672,9 @@ void validate_controller(Reader& r, Scenario& s, bool trim_ok) {
   if (!has_gains) {
     for (const char* key : {"controller.sample_rate", "controller.limits"})
       if (r.present(key))
-        r.problem(key, "controller.mode = \"" + mode_name + "\" has no control law to sample or saturate (u = 0): remove " +
-                           std::string(key) + " or choose a mode");
+        r.problem(key, "controller.mode = \"" + mode_name +
+                           "\" has no control law to sample or saturate (u = 0): remove " + std::string(key) +
+                           " or choose a mode");
   } else if (r.present("controller.limits") && !r.present("controller.sample_rate")) {
     r.problem("controller.limits",
               "saturation limits belong to the sampled-data controller: give "
@@ -786,9 +786,10 @@ void validate_simulation(Reader& r, Scenario& s) {
   sim.max_steps = r.integer("simulation.max_steps");
   sim.initial_step = r.number("simulation.initial_step");
   if (s.controller.sample_rate && sim.method && !sim::integrates_sampled_loops(*sim.method))
-    r.problem("simulation.method", std::string(sim::name_of(*sim.method)) +
-                                       " linearizes the continuous law about the trim and cannot integrate "
-                                       "the sampled-data controller (controller.sample_rate): use rk4_hold, adams or bdf");
+    r.problem("simulation.method",
+              std::string(sim::name_of(*sim.method)) +
+                  " linearizes the continuous law about the trim and cannot integrate "
+                  "the sampled-data controller (controller.sample_rate): use rk4_hold, adams or bdf");
   if (!sim.duration) return;
 
   // The time grids with the defaults `run` applies (resolve_settings), checked by the rules of

@@ -37,7 +37,7 @@ struct NumberRule {
 struct KeySpec {
   std::string_view path;  ///< dotted path, e.g. "controller.gamma"
   ValueKind kind;
-  const NumberRule* rule = nullptr;  ///< numbers (and the elements of number arrays); nullptr: any finite value
+  const NumberRule* rule = nullptr;       ///< numbers (and the elements of number arrays); nullptr: any finite value
   std::vector<std::string_view> choices;  ///< allowed strings (string / string_array kinds)
   bool sweepable = false;                 ///< may be named by sweep.parameter
   bool vehicle_file = false;              ///< may appear in a vehicle file's [vehicle] table

@@ -56,11 +56,13 @@ template <class Scalar>
 /// of Eq. (35) (Ω0 = 0) and of Eq. (46a).
 template <class Scalar>
 [[nodiscard]] Vector<Scalar, 10> attitude_state_dynamics(const MassProperties<Scalar>& body, const Trim<Scalar>& trim,
-                                                         const Vector<Scalar, 10>& x, const Vector6<Scalar>& force_moment) noexcept {
+                                                         const Vector<Scalar, 10>& x,
+                                                         const Vector6<Scalar>& force_moment) noexcept {
   const Vector3<Scalar> sigma = x.template segment<3>(AttitudeStateLayout::sigma);
   const Vector3<Scalar> omega = x.template segment<3>(AttitudeStateLayout::omega);
-  const RigidBodyRates<Scalar> r = perturbation_dynamics(body, trim, sigma, omega, Vector3<Scalar>(force_moment.template head<3>()),
-                                                         Vector3<Scalar>(force_moment.template tail<3>()));
+  const RigidBodyRates<Scalar> r =
+      perturbation_dynamics(body, trim, sigma, omega, Vector3<Scalar>(force_moment.template head<3>()),
+                            Vector3<Scalar>(force_moment.template tail<3>()));
   const Quaternion<Scalar> dq = quaternion_rate(attitude_of(x), Vector3<Scalar>(trim.body_rate + omega));  // Eq. (34)
   Vector<Scalar, 10> dx;
   dx.template segment<3>(AttitudeStateLayout::sigma) = r.velocity;

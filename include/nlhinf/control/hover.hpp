@@ -76,7 +76,8 @@ class HoverAttitudeLoop : public ModeData<Scalar> {
 
   /// Eq. (48): u_ω = −(1/ρu²)(Cω ω + Cωε ε).
   [[nodiscard]] EIGEN_ALWAYS_INLINE Control control(const State& x) const noexcept {
-    return -this->inverse_rho_u_squared() * (gains().c_omega * x.template tail<3>() + gains().c_omega_eps * x.template head<3>());
+    return -this->inverse_rho_u_squared() *
+           (gains().c_omega * x.template tail<3>() + gains().c_omega_eps * x.template head<3>());
   }
 
   /// h1ᵀh1 of Eq. (46b): ½ ρω ωᵀI_M ω (kinetic) + ρη D², D = 2 arccos|η| (attitude).

@@ -46,17 +46,14 @@ class HoverVelocityOnlyMode {
                                                             const Trim<Scalar>& trim,
                                                             const DesignWeights<Scalar>& weights,
                                                             const ControlGains<Scalar>& gains) noexcept {
-    if (const Status s = validate_mode_inputs<HoverVelocityOnlyMode>(trim, weights, gains); s != Status::ok)
-      return s;
+    if (const Status s = validate_mode_inputs<HoverVelocityOnlyMode>(trim, weights, gains); s != Status::ok) return s;
     return HoverVelocityOnlyMode(HoverVelocityLoop<Scalar>::create(body, weights, gains).value());
   }
 
   [[nodiscard]] static State state(const Deviation<Scalar>& d) noexcept { return attitude_state(d); }
   [[nodiscard]] static Deviation<Scalar> deviation(const State& x) noexcept { return attitude_state_deviation(x); }
   /// σ: the vector A11 acts on.
-  [[nodiscard]] static Vector3<Scalar> certificate_coordinates(const State& x) noexcept {
-    return x.template head<3>();
-  }
+  [[nodiscard]] static Vector3<Scalar> certificate_coordinates(const State& x) noexcept { return x.template head<3>(); }
 
   [[nodiscard]] const MassProperties<Scalar>& body() const noexcept { return velocity_.body(); }
   [[nodiscard]] const Trim<Scalar>& trim() const noexcept { return velocity_.trim(); }
@@ -106,9 +103,7 @@ class HoverVelocityOnlyMode {
   [[nodiscard]] CertificateMatrix certificate_matrix() const noexcept { return velocity_.certificate_matrix(); }
   [[nodiscard]] Certificate<Scalar, 3> certificate() const noexcept { return velocity_.certificate(); }
   /// λmax as its one group (the velocity loop's).
-  [[nodiscard]] CertificateGroups<Scalar> certificate_groups() const noexcept {
-    return velocity_.certificate_groups();
-  }
+  [[nodiscard]] CertificateGroups<Scalar> certificate_groups() const noexcept { return velocity_.certificate_groups(); }
 
   /// The analytic bound: Eq. (53) for Cσ (the others are unused: 0).
   [[nodiscard]] static ControlGains<Scalar> gain_bounds(const MassProperties<Scalar>& body, const Trim<Scalar>&,

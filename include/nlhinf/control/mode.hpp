@@ -44,8 +44,8 @@ namespace nlhinf {
 /// steer the body axes onto the reference axes; ERRATA 7).
 template <class Scalar>
 struct Deviation {
-  Vector3<Scalar> sigma = Vector3<Scalar>::Zero();                  ///< σ
-  Vector3<Scalar> omega = Vector3<Scalar>::Zero();                  ///< ω
+  Vector3<Scalar> sigma = Vector3<Scalar>::Zero();              ///< σ
+  Vector3<Scalar> omega = Vector3<Scalar>::Zero();              ///< ω
   Quaternion<Scalar> attitude = identity_quaternion<Scalar>();  ///< q
 };
 
@@ -77,15 +77,17 @@ using PerformancePartsf = PerformanceParts<float>;
 
 /// ½ρσ m_s σᵀσ: the velocity part of Eqs. (21), (37), (50b).
 template <class Scalar>
-[[nodiscard]] EIGEN_ALWAYS_INLINE Scalar velocity_performance(const MassProperties<Scalar>& body, const DesignWeights<Scalar>& w,
-                                          const Vector3<Scalar>& sigma) noexcept {
+[[nodiscard]] EIGEN_ALWAYS_INLINE Scalar velocity_performance(const MassProperties<Scalar>& body,
+                                                              const DesignWeights<Scalar>& w,
+                                                              const Vector3<Scalar>& sigma) noexcept {
   return Scalar(0.5) * w.rho_sigma * body.mass() * sigma.squaredNorm();
 }
 
 /// ½ρω ωᵀI_M ω: the rate part of Eqs. (21), (37), (46b).
 template <class Scalar>
-[[nodiscard]] EIGEN_ALWAYS_INLINE Scalar rate_performance(const MassProperties<Scalar>& body, const DesignWeights<Scalar>& w,
-                                      const Vector3<Scalar>& omega) noexcept {
+[[nodiscard]] EIGEN_ALWAYS_INLINE Scalar rate_performance(const MassProperties<Scalar>& body,
+                                                          const DesignWeights<Scalar>& w,
+                                                          const Vector3<Scalar>& omega) noexcept {
   return Scalar(0.5) * w.rho_omega * omega.dot(body.inertia() * omega);
 }
 

@@ -146,8 +146,8 @@ struct ModeInfo {
 [[nodiscard]] inline ModeInfo mode_info(ModeId id) noexcept {
   return visit_mode(id, [](auto tag) {
     using P = ModeProperties<typename decltype(tag)::template type<double>>;
-    return ModeInfo{P::name,         P::law,   P::certificate_name, P::has_attitude, P::has_lyapunov,
-                    P::has_certificate, P::gains, P::trim,             P::state_size,   P::certificate_size};
+    return ModeInfo{P::name,  P::law,  P::certificate_name, P::has_attitude,    P::has_lyapunov, P::has_certificate,
+                    P::gains, P::trim, P::state_size,       P::certificate_size};
   });
 }
 

@@ -224,8 +224,7 @@ class SampledController {
   }
 
  private:
-  SampledController(const Mode& mode, const SaturationLimits<Scalar>& limits) noexcept
-      : mode_(mode), limits_(limits) {}
+  SampledController(const Mode& mode, const SaturationLimits<Scalar>& limits) noexcept : mode_(mode), limits_(limits) {}
 
   Mode mode_;
   SaturationLimits<Scalar> limits_;

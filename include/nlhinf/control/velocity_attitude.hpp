@@ -188,12 +188,12 @@ class VelocityAttitudeMode : public ModeData<Scalar> {
     if (s > Scalar(0)) {
       const Scalar b = Scalar(0.5) * cs * m * s;
       const Scalar half = Scalar(0.5) * (a - c);
-      const Scalar r = hypot(half, b);                                      // > 0 for Cσ > 0
-      const Scalar da = Scalar(-2) * k * cs, db = Scalar(0.5) * m * s;      // ∂a/∂Cσ, ∂b/∂Cσ
-      const Scalar dc_w = Scalar(-2) * k * cw, dc_e = Scalar(1.5) * n;      // ∂c/∂Cω, ∂c/∂Cωε
-      g.add(Scalar(0.5) * (a + c) + r,                                      //
-            Scalar(0.5) * da + (half * Scalar(0.5) * da + b * db) / r,      //
-            Scalar(0.5) * dc_w - half * Scalar(0.5) * dc_w / r,             //
+      const Scalar r = hypot(half, b);                                  // > 0 for Cσ > 0
+      const Scalar da = Scalar(-2) * k * cs, db = Scalar(0.5) * m * s;  // ∂a/∂Cσ, ∂b/∂Cσ
+      const Scalar dc_w = Scalar(-2) * k * cw, dc_e = Scalar(1.5) * n;  // ∂c/∂Cω, ∂c/∂Cωε
+      g.add(Scalar(0.5) * (a + c) + r,                                  //
+            Scalar(0.5) * da + (half * Scalar(0.5) * da + b * db) / r,  //
+            Scalar(0.5) * dc_w - half * Scalar(0.5) * dc_w / r,         //
             Scalar(0.5) * dc_e - half * Scalar(0.5) * dc_e / r);
     } else {
       g.add(a, Scalar(-2) * k * cs, Scalar(0), Scalar(0));

@@ -144,8 +144,7 @@ class VelocityBodyRateMode : public ModeData<Scalar> {
     CertificateGroups<Scalar> g;
     const Scalar k = Scalar(-0.5) * weights().hjpdi_coefficient();
     const Scalar cs = gains().c_sigma;
-    g.add(Scalar(0.25) * body().mass() * weights().rho_sigma - k * cs * cs, Scalar(-2) * k * cs, Scalar(0),
-          Scalar(0));
+    g.add(Scalar(0.25) * body().mass() * weights().rho_sigma - k * cs * cs, Scalar(-2) * k * cs, Scalar(0), Scalar(0));
     const CertificateMatrix m = certificate_matrix();
     const Scalar speed = trim().velocity.norm();
     if (speed > Scalar(0)) {

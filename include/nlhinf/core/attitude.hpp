@@ -90,7 +90,7 @@ template <class Scalar>
 /// Returns dq/dt = [dη/dt; dε/dt] for the body rate ω (rad/s).
 template <class Scalar>
 [[nodiscard]] EIGEN_ALWAYS_INLINE Quaternion<Scalar> quaternion_rate(const Quaternion<Scalar>& q,
-                                                         const Vector3<Scalar>& omega) noexcept {
+                                                                     const Vector3<Scalar>& omega) noexcept {
   const Scalar eta = q(0);
   const Vector3<Scalar> eps = q.template tail<3>();
   Quaternion<Scalar> dq;

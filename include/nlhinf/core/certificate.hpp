@@ -64,9 +64,9 @@ template <class Scalar, int N>
 template <class Scalar>
 struct CertificateGroups {
   static constexpr int capacity = 3;
-  int count = 0;                                 ///< number of groups (1 to 3)
-  Scalar value[capacity] = {};                   ///< each group's eigenvalue
-  Scalar gradient[capacity][3] = {};             ///< ∂value[i]/∂(Cσ, Cω, Cωε)[j]
+  int count = 0;                               ///< number of groups (1 to 3)
+  Scalar value[capacity] = {};                 ///< each group's eigenvalue
+  Scalar gradient[capacity][3] = {};           ///< ∂value[i]/∂(Cσ, Cω, Cωε)[j]
   bool simple[capacity] = {true, true, true};  ///< false: numerically multiple eigenvalue (cluster-mean gradient)
 
   /// λmax of the certificate = the largest group (NaN if any group is NaN).

@@ -14,13 +14,9 @@ struct Constants {
   /// √3 (MIL-F-8785C's Dryden v and w filters, Eq. 54).
   [[nodiscard]] static constexpr Scalar sqrt3() noexcept { return Scalar(1.73205080756887729353); }
   /// Degrees per radian, 180/π.
-  [[nodiscard]] static constexpr Scalar degrees_per_radian() noexcept {
-    return Scalar(57.2957795130823208768);
-  }
+  [[nodiscard]] static constexpr Scalar degrees_per_radian() noexcept { return Scalar(57.2957795130823208768); }
   /// Radians per degree, π/180.
-  [[nodiscard]] static constexpr Scalar radians_per_degree() noexcept {
-    return Scalar(0.0174532925199432957692);
-  }
+  [[nodiscard]] static constexpr Scalar radians_per_degree() noexcept { return Scalar(0.0174532925199432957692); }
 };
 
 using Constantsd = Constants<double>;

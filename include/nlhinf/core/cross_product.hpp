@@ -24,8 +24,8 @@ template <class Derived>
 /// of nlhinf: every equation that has one (Eqs. 12, 14, 34, 56) calls this. Always inlined (gcc
 /// otherwise keeps it out of line, which doubled the cost of the closed-loop right-hand side).
 template <class DerivedK, class DerivedJ>
-[[nodiscard]] EIGEN_ALWAYS_INLINE Vector3<typename DerivedK::Scalar> cross(const Eigen::MatrixBase<DerivedK>& k_in,
-                                                                          const Eigen::MatrixBase<DerivedJ>& j_in) noexcept {
+[[nodiscard]] EIGEN_ALWAYS_INLINE Vector3<typename DerivedK::Scalar> cross(
+    const Eigen::MatrixBase<DerivedK>& k_in, const Eigen::MatrixBase<DerivedJ>& j_in) noexcept {
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(DerivedK, 3)
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(DerivedJ, 3)
   using Scalar = typename DerivedK::Scalar;

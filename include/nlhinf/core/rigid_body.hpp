@@ -83,7 +83,7 @@ class PerturbationDynamics {
     const Vector3<Scalar> rate = trim_.body_rate + omega;  // Ω
     RigidBodyRates<Scalar> d;
     d.velocity = force * inverse_mass_ - cross(rate, sigma) - cross(omega, trim_.velocity);  // Eq. (14a)
-    const Vector3<Scalar> angular_momentum = body_.inertia().lazyProduct(rate);  // I_M Ω
+    const Vector3<Scalar> angular_momentum = body_.inertia().lazyProduct(rate);              // I_M Ω
     const Vector3<Scalar> net = moment - cross(rate, angular_momentum) + trim_moment_;
     d.body_rate = body_.inertia_inverse().lazyProduct(net);  // Eq. (14b)
     return d;

@@ -31,7 +31,8 @@ namespace nlhinf {
 
 /// The analytic bounds of the problem's mode (its gain_bounds()), Cω's at `at` (its Cσ, Cωε); 0
 /// for the gains the mode does not use.
-[[nodiscard]] inline ControlGains<double> analytic_bounds(const DesignProblem& pr, const ControlGains<double>& at) noexcept {
+[[nodiscard]] inline ControlGains<double> analytic_bounds(const DesignProblem& pr,
+                                                          const ControlGains<double>& at) noexcept {
   return visit_mode(pr.mode, [&](auto tag) {
     using M = typename decltype(tag)::template type<double>;
     if constexpr (ModeProperties<M>::has_certificate) {

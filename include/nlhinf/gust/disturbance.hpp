@@ -34,7 +34,7 @@ template <class Scalar>
   const Vector3<Scalar> gust_momentum = im.lazyProduct(d_omega);
   Vector6<Scalar> d;
   d.template head<3>() = body.mass() * (cross(velocity, d_omega) - cross(rate, d_sigma));  // Eq. (56), row 1
-  d.template tail<3>() = cross(trim_momentum, d_omega) - cross(rate, gust_momentum);      // Eq. (56), row 2
+  d.template tail<3>() = cross(trim_momentum, d_omega) - cross(rate, gust_momentum);       // Eq. (56), row 2
   return d;
 }
 

@@ -209,8 +209,7 @@ class ClosedLoop {
     s.h1 = sqrt(h.kinetic + h.attitude);
     s.h1_bar = sqrt(h.kinetic * inverse_energy_ + h.attitude);
     s.lyapunov = mode_.lyapunov(xm);
-    const Deviation<Scalar> bar{dev.sigma / normalization_.velocity(), dev.omega / normalization_.rate(),
-                                dev.attitude};
+    const Deviation<Scalar> bar{dev.sigma / normalization_.velocity(), dev.omega / normalization_.rate(), dev.attitude};
     s.lyapunov_bar = normalized_mode_.lyapunov(Mode::state(bar));
     s.integrals = x.template segment<quadrature_size>(quadrature_index);
     return s;

@@ -244,8 +244,7 @@ class ExponentialRk4 {
         ref_v + vehicle_rows(k.e_half, av, GustVector(a_g - gust_part(reference_))) +
         vehicle_block(k.q).lazyProduct(VehicleVector(Scalar(2) * vehicle_part(nb) - vehicle_part(nx))) + q_g;
     set_gust(cs, end_g);
-    cs.template tail<tail_size>() +=
-        half * (Scalar(2) * nb.template tail<tail_size>() - nx.template tail<tail_size>());
+    cs.template tail<tail_size>() += half * (Scalar(2) * nb.template tail<tail_size>() - nx.template tail<tail_size>());
     const State nc = vehicle_remainder(cs, n, vehicle_gust(l_, GustVector(end_g - gust_part(reference_))));
 
     State out;
@@ -330,8 +329,7 @@ class ExponentialRk4 {
                                        vehicle_block(k.q).lazyProduct(VehicleVector(Scalar(2) * nb_r - nx_r)) + q_g +
                                        p_end;
     set_gust(cs, end_g);
-    cs.template tail<tail_size>() +=
-        half * (Scalar(2) * nb.template tail<tail_size>() - nx.template tail<tail_size>());
+    cs.template tail<tail_size>() += half * (Scalar(2) * nb.template tail<tail_size>() - nx.template tail<tail_size>());
     const State nc = vehicle_remainder(cs, n, vehicle_gust(l_, node_g[4]));
     const VehicleVector nc_r = vehicle_part(nc) - forcing[4];
 
@@ -380,7 +378,8 @@ class ExponentialRk4 {
       q.e_three_quarters = gust_block(three.e);
       q.phi_three_quarters = gust_block(three.h_phi1);
     }
-    const PhiFunctions<Scalar, vehicle_size, gust_nodes> phi = phi_functions<gust_nodes>(VehicleSquare(vehicle_block(l_) * h));
+    const PhiFunctions<Scalar, vehicle_size, gust_nodes> phi =
+        phi_functions<gust_nodes>(VehicleSquare(vehicle_block(l_) * h));
     if (!phi.finite) return q;
     const std::array<VehicleSquare, gust_nodes + 1>& at_h = phi.at_full;
     const std::array<VehicleSquare, gust_nodes + 1>& at_half = phi.at_half;

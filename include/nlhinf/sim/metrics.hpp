@@ -18,10 +18,10 @@ namespace nlhinf::sim {
 struct Metrics {
   double rms_h1 = 0;      ///< sqrt(∫h1² dt / T), physical
   double rms_h1_bar = 0;  ///< sqrt(∫h̄1² dt̄ / T̄), normalized
-  double l2_gain = 0;     ///< sqrt(∫z̄ᵀz̄ dt̄ / ∫d̄ᵀd̄ dt̄), normalized (ERRATA 14); NaN when ∫d̄ᵀd̄ = 0
-  double z_energy = 0;    ///< ∫z̄ᵀz̄ dt̄, z̄ = [h̄1; ρu ū]
-  double d_energy = 0;    ///< ∫d̄ᵀd̄ dt̄
-  double peak_h1 = 0;     ///< max of h1 over the output times (t = 0 included), physical
+  double l2_gain = 0;  ///< sqrt(∫z̄ᵀz̄ dt̄ / ∫d̄ᵀd̄ dt̄), normalized (ERRATA 14); NaN when ∫d̄ᵀd̄ = 0
+  double z_energy = 0;              ///< ∫z̄ᵀz̄ dt̄, z̄ = [h̄1; ρu ū]
+  double d_energy = 0;              ///< ∫d̄ᵀd̄ dt̄
+  double peak_h1 = 0;               ///< max of h1 over the output times (t = 0 included), physical
   double peak_h1_bar = 0;           ///< the same, normalized
   double final_sigma = 0;           ///< ‖σ(T)‖
   double final_omega = 0;           ///< ‖ω(T)‖ (rad/s)
@@ -60,8 +60,8 @@ class MetricsRecorder {
     m.rms_h1_bar = std::sqrt(std::max(0.0, double(end.integrals(1))) / duration_bar);
     m.z_energy = double(end.integrals(2));
     m.d_energy = double(end.integrals(3));
-    m.l2_gain = m.d_energy > 0 ? std::sqrt(std::max(0.0, m.z_energy) / m.d_energy)
-                               : std::numeric_limits<double>::quiet_NaN();
+    m.l2_gain =
+        m.d_energy > 0 ? std::sqrt(std::max(0.0, m.z_energy) / m.d_energy) : std::numeric_limits<double>::quiet_NaN();
     m.final_sigma = double(end.sigma.norm());
     m.final_omega = double(end.omega.norm());
     m.final_attitude_deg = double(geodesic_distance(end.attitude)) * Constants<double>::degrees_per_radian();

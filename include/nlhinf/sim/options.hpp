@@ -72,14 +72,14 @@ inline constexpr double max_grid_points = 1e9;
 /// What is wrong with a set of options (the first problem found), or none.
 enum class OptionsProblem {
   none = 0,
-  duration,     ///< not a finite number > 0
-  output_step,  ///< not a finite number > 0, or above the duration, or more than max_grid_points outputs
-  hold,         ///< negative or not finite, or more than max_grid_points holds (0: no noise)
-  substeps,     ///< < 1
-  tolerances,   ///< rtol or atol not a finite number > 0
-  max_step,     ///< negative or not finite
-  initial_step, ///< negative or not finite
-  max_steps,    ///< < 1
+  duration,      ///< not a finite number > 0
+  output_step,   ///< not a finite number > 0, or above the duration, or more than max_grid_points outputs
+  hold,          ///< negative or not finite, or more than max_grid_points holds (0: no noise)
+  substeps,      ///< < 1
+  tolerances,    ///< rtol or atol not a finite number > 0
+  max_step,      ///< negative or not finite
+  initial_step,  ///< negative or not finite
+  max_steps,     ///< < 1
 };
 
 /// A time (duration, output step, hold, CVODE's largest or first step, s): finite and > 0.

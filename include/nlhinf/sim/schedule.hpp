@@ -98,7 +98,9 @@ class SegmentSchedule {
   }
 
  private:
-  [[nodiscard]] double hold_end(std::int64_t k) const noexcept { return k + 1 >= hold_count_ ? end_ : holds_.at(k + 1); }
+  [[nodiscard]] double hold_end(std::int64_t k) const noexcept {
+    return k + 1 >= hold_count_ ? end_ : holds_.at(k + 1);
+  }
   [[nodiscard]] double sample_end(std::int64_t k) const noexcept { return static_cast<double>(k + 1) / rate_; }
 
   double end_;

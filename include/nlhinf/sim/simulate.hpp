@@ -118,11 +118,13 @@ template <class Loop, class NoiseSource, class Sink>
         r.message = stepper.setup().message;
         return r;
       }
-      return integrate(loop, x, std::move(schedule), stepper, std::forward<NoiseSource>(noise), std::forward<Sink>(sink));
+      return integrate(loop, x, std::move(schedule), stepper, std::forward<NoiseSource>(noise),
+                       std::forward<Sink>(sink));
     }
     case Method::rk4_hold: {
       FixedStepper<Loop, Rk4Step<Loop>> stepper(Rk4Step<Loop>(loop), options.substeps, options.cvode.max_steps);
-      return integrate(loop, x, std::move(schedule), stepper, std::forward<NoiseSource>(noise), std::forward<Sink>(sink));
+      return integrate(loop, x, std::move(schedule), stepper, std::forward<NoiseSource>(noise),
+                       std::forward<Sink>(sink));
     }
     case Method::exponential_rk4:
     case Method::exponential_rk4_gust: {
@@ -136,7 +138,8 @@ template <class Loop, class NoiseSource, class Sink>
         if (!step.ok())
           return refuse("exponential_rk4: the linearization at the trim or its matrix exponentials are not finite");
         FixedStepper<Loop, ExponentialStep<Loop>> stepper(step.value(), options.substeps, options.cvode.max_steps);
-        return integrate(loop, x, std::move(schedule), stepper, std::forward<NoiseSource>(noise), std::forward<Sink>(sink));
+        return integrate(loop, x, std::move(schedule), stepper, std::forward<NoiseSource>(noise),
+                         std::forward<Sink>(sink));
       }
     }
   }

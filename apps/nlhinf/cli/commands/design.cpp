@@ -40,9 +40,9 @@ ControlGains<double> bounds_design(const Scenario& s, const DesignProblem& p) {
   const GainSet used = gains_used_by(p.mode);
   for (const int i : {0, 2, 1}) {  // the order of Sec. VII.D.1
     if (!used.uses(i) || (std::isfinite(g[i]) && g[i] > 0)) continue;
-    throw Error(ExitCode::design_infeasible, s.where("controller.design").str() + ": controller.design: no " +
-                                                 kGainNames[i] + " satisfies its analytic bound (bound = " +
-                                                 format_number(bound[i]) + ")");
+    throw Error(ExitCode::design_infeasible,
+                s.where("controller.design").str() + ": controller.design: no " + kGainNames[i] +
+                    " satisfies its analytic bound (bound = " + format_number(bound[i]) + ")");
   }
   return g;
 }

@@ -47,8 +47,14 @@ RunResult compute_run(const Scenario& s, const std::vector<std::string>& overrid
   RunResult result;
   result.units = s.units;
   const InitialSpec& i = s.initial;
-  Context c{s,    overrides,   resolve_settings(s), Deviation<double>{i.velocity_error, i.rate_error, quaternion_from_euler_degrees(i.attitude_deg)},
-            false, request.csv, result,              request.jobs};
+  Context c{s,
+            overrides,
+            resolve_settings(s),
+            Deviation<double>{i.velocity_error, i.rate_error, quaternion_from_euler_degrees(i.attitude_deg)},
+            false,
+            request.csv,
+            result,
+            request.jobs};
   result.duration = c.settings.options.duration;
   result.output_step = c.settings.options.output_step;
   const ModeInfo mode = mode_info(s.controller.mode);

@@ -56,12 +56,12 @@ enum class IntegratorReason {
 struct IntegratorChoice {
   sim::Method method = sim::Method::adams;
   IntegratorReason reason = IntegratorReason::given;
-  int substeps = 0;                ///< fixed-step methods: steps per segment
-  bool substeps_chosen = false;    ///< rk4_hold's substeps from the loop's stiffness (not given)
-  double spectral_radius = 0;      ///< ρ of the loop's Jacobian at x(0) (1/s), when a rule used it (else NaN)
-  double segment = 0;              ///< the hold (s): the noise hold, or the output step without noise
-  double sample_rate = 0;          ///< > 0: segments are cut at the controller's samples (Hz)
-  sim::CvodeOptions cvode;         ///< CVODE's settings (adams, bdf) and the step budget (all)
+  int substeps = 0;              ///< fixed-step methods: steps per segment
+  bool substeps_chosen = false;  ///< rk4_hold's substeps from the loop's stiffness (not given)
+  double spectral_radius = 0;    ///< ρ of the loop's Jacobian at x(0) (1/s), when a rule used it (else NaN)
+  double segment = 0;            ///< the hold (s): the noise hold, or the output step without noise
+  double sample_rate = 0;        ///< > 0: segments are cut at the controller's samples (Hz)
+  sim::CvodeOptions cvode;       ///< CVODE's settings (adams, bdf) and the step budget (all)
 };
 
 /// The disturbance, as resolved.
@@ -82,8 +82,8 @@ struct DisturbanceSettings {
 
 /// The controller, as run.
 struct ControllerSettings {
-  bool sampled = false;     ///< the sampled-data controller (else the continuous law)
-  double sample_rate = 0;   ///< f_s (Hz)
+  bool sampled = false;      ///< the sampled-data controller (else the continuous law)
+  double sample_rate = 0;    ///< f_s (Hz)
   SaturationLimitsd limits;  ///< +∞ where unlimited
 };
 

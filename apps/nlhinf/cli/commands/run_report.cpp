@@ -57,17 +57,18 @@ std::string describe(const IntegratorChoice& c) {
               (c.method == sim::Method::exponential_rk4_gust ? ", the gust-only forcing by quadrature)" : ")");
       break;
     case sim::Method::rk4_hold:
-      text += ", " + std::to_string(c.substeps) + " substeps" + per +
-              (c.substeps_chosen ? " (chosen from the loop's stiffness, rho = " + short_number(c.spectral_radius) + " /s)"
-                                 : "");
+      text +=
+          ", " + std::to_string(c.substeps) + " substeps" + per +
+          (c.substeps_chosen ? " (chosen from the loop's stiffness, rho = " + short_number(c.spectral_radius) + " /s)"
+                             : "");
       break;
     case sim::Method::adams:
     case sim::Method::bdf:
-      text += std::string(" (CVODE") + (c.sample_rate > 0 ? ", re-initialized at every sample" : "") +
-              "), rtol = " + format_number(c.cvode.rtol) + ", atol = " + format_number(c.cvode.atol) +
-              ", max_step = " + (c.cvode.max_step > 0 ? format_number(c.cvode.max_step) : std::string("none")) +
-              ", initial_step = " +
-              (c.cvode.initial_step > 0 ? format_number(c.cvode.initial_step) : std::string("auto"));
+      text +=
+          std::string(" (CVODE") + (c.sample_rate > 0 ? ", re-initialized at every sample" : "") +
+          "), rtol = " + format_number(c.cvode.rtol) + ", atol = " + format_number(c.cvode.atol) +
+          ", max_step = " + (c.cvode.max_step > 0 ? format_number(c.cvode.max_step) : std::string("none")) +
+          ", initial_step = " + (c.cvode.initial_step > 0 ? format_number(c.cvode.initial_step) : std::string("auto"));
       break;
   }
   switch (c.reason) {
@@ -78,8 +79,8 @@ std::string describe(const IntegratorChoice& c) {
     case IntegratorReason::twin: text += "; the default of the open-loop twin"; break;
     case IntegratorReason::non_stiff:
     case IntegratorReason::stiff:
-      text += "; the default without a gust: the loop's stiffness rho = " + short_number(c.spectral_radius) +
-              " /s at x(0)";
+      text +=
+          "; the default without a gust: the loop's stiffness rho = " + short_number(c.spectral_radius) + " /s at x(0)";
       break;
   }
   return text + ", max_steps = " + std::to_string(c.cvode.max_steps);
@@ -93,8 +94,9 @@ std::string describe(const DisturbanceSettings& d, UnitSystem units) {
     case GustModel::dryden:
       return "dryden (Eq. 56 of the Eq. 54 gust velocities), L_w = " + format_number(d.scale_length) + " " + u.length +
              ", sigma_w = " + format_number(d.intensity) + " " + u.speed +
-             (d.intensity_from_eq55 ? " (Eq. 55)" : " (gust.intensity)") + ", V_t = |Sigma0| = " +
-             format_number(d.airspeed) + " " + u.speed + ", b = " + format_number(d.span) + " " + u.length + noise;
+             (d.intensity_from_eq55 ? " (Eq. 55)" : " (gust.intensity)") +
+             ", V_t = |Sigma0| = " + format_number(d.airspeed) + " " + u.speed + ", b = " + format_number(d.span) +
+             " " + u.length + noise;
     case GustModel::gauss_markov:
       return "gauss_markov (body-axis force and moment), rms force " + vector_text(d.rms.head<3>()) + " " + u.force +
              ", rms moment " + vector_text(d.rms.tail<3>()) + " " + u.moment + ", correlation time " +
@@ -110,9 +112,9 @@ std::string describe(const ControllerSettings& c, UnitSystem units) {
   const double inf = std::numeric_limits<double>::infinity();
   const bool force = !(c.limits.force.array() == inf).all(), moment = !(c.limits.moment.array() == inf).all();
   if (!force && !moment) return text + ", no saturation";
-  return text + ", saturation |u_sigma| <= " +
-         (force ? vector_text(c.limits.force) + " " + u.force : std::string("none")) + ", |u_omega| <= " +
-         (moment ? vector_text(c.limits.moment) + " " + u.moment : std::string("none"));
+  return text +
+         ", saturation |u_sigma| <= " + (force ? vector_text(c.limits.force) + " " + u.force : std::string("none")) +
+         ", |u_omega| <= " + (moment ? vector_text(c.limits.moment) + " " + u.moment : std::string("none"));
 }
 
 std::vector<std::string> run_metadata(const Scenario& s, const std::vector<std::string>& overrides,
@@ -136,7 +138,8 @@ std::string run_summary(const RunResult& r) {
   const UnitSymbols u = symbols(r.units);
   const std::string h1_unit = std::string("sqrt(") + u.moment + ")";  // h1² is an energy (docs/csv-format.md)
   for (const std::string& w : r.warnings) o << "warning: " << w << '\n';
-  o << "run: " << format_number(r.duration) << " s, " << r.rows << " output rows, units " << units_text(r.units) << '\n';
+  o << "run: " << format_number(r.duration) << " s, " << r.rows << " output rows, units " << units_text(r.units)
+    << '\n';
   o << "  disturbance: " << describe(r.disturbance, r.units) << '\n';
   o << "  integrator: " << describe(r.integrator) << '\n';
   if (r.sampled) {
@@ -171,8 +174,9 @@ std::string run_summary(const RunResult& r) {
         << r.open_loop_statistics->rhs_evaluations << " right-hand sides";
     o << '\n';
   }
-  o << "  final: |sigma| = " << short_number(m.final_sigma) << " " << u.speed << ", |omega| = "
-    << short_number(m.final_omega) << " rad/s, attitude angle D = " << short_number(m.final_attitude_deg)
+  o << "  final: |sigma| = " << short_number(m.final_sigma) << " " << u.speed
+    << ", |omega| = " << short_number(m.final_omega)
+    << " rad/s, attitude angle D = " << short_number(m.final_attitude_deg)
     << " deg (max | |q| - 1 | = " << short_number(m.max_quaternion_drift) << ")";
   if (!std::isnan(m.final_lyapunov)) o << ", E = " << format_number(m.final_lyapunov) << " (physical)";
   o << '\n';

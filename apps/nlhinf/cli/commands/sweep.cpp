@@ -236,7 +236,8 @@ std::vector<Scenario> load_sweep_points(const std::string& path, const std::vect
       const Location at = v < spec.value_locations.size() ? spec.value_locations[v] : base.where("sweep.values");
       point.push_back({spec.parameter, toml_value(spec.values[v]), at});
       if (designs_given)
-        point.push_back({"controller.design", "\"" + std::string(name_of(designs[d])) + "\"", base.where("sweep.designs")});
+        point.push_back(
+            {"controller.design", "\"" + std::string(name_of(designs[d])) + "\"", base.where("sweep.designs")});
       try {
         scenarios.push_back(load_scenario(path, point));
       } catch (const ScenarioError& e) {
@@ -266,7 +267,8 @@ SweepResult compute_sweep(const std::string& path, const std::vector<Override>& 
                                     "of every point)"}});
   const SweepSpec& spec = *base.sweep;
   const std::vector<std::int64_t> seeds =
-      spec.seeds.empty() ? std::vector<std::int64_t>{static_cast<std::int64_t>(resolve_settings(base).seed)} : spec.seeds;
+      spec.seeds.empty() ? std::vector<std::int64_t>{static_cast<std::int64_t>(resolve_settings(base).seed)}
+                         : spec.seeds;
   const bool designs_given = !spec.designs.empty();
   const std::vector<DesignMethod> designs =
       designs_given ? spec.designs : std::vector<DesignMethod>{base.controller.design};
