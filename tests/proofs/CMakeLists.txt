@@ -62,7 +62,9 @@ int main() { return 0; }
 ")
   add_executable(${name} "${tu}")
   target_link_libraries(${name} PRIVATE ${ARGN} nlhinf_warnings)
-  target_compile_options(${name} PRIVATE ${proof_compile_options})
+  # -O0: the program proves that the header compiles, instantiates and links alone; it is never
+  # run, and optimizing its instantiations only costs build time (half of it at -O2).
+  target_compile_options(${name} PRIVATE ${proof_compile_options} $<$<CXX_COMPILER_ID:GNU,Clang>:-O0>)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${self_contained_dir}")
 endfunction()
 

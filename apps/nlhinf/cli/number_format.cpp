@@ -17,15 +17,20 @@ std::string format_number(double x) {
   return std::string(buffer.data(), r.ptr);
 }
 
-void append_number(std::string& out, double x) {
+char* write_number(char* first, double x) noexcept {
   if (std::isnan(x)) {
-    out += "nan";
-    return;
+    first[0] = 'n';
+    first[1] = 'a';
+    first[2] = 'n';
+    return first + 3;
   }
-  if (x == 0) x = 0.0;  // -0 prints as 0
-  char buffer[32];
-  const std::to_chars_result r = std::to_chars(buffer, buffer + sizeof buffer, x);
-  out.append(buffer, r.ptr);
+  if (x == 0) x = 0.0;                                           // -0 prints as 0
+  return std::to_chars(first, first + max_number_chars, x).ptr;  // always fits (see the header)
+}
+
+void append_number(std::string& out, double x) {
+  char buffer[max_number_chars];
+  out.append(buffer, write_number(buffer, x));
 }
 
 std::string format_number(std::int64_t x) {

@@ -17,9 +17,16 @@ namespace nlhinf::cli {
 /// An integer in decimal.
 [[nodiscard]] std::string format_number(std::int64_t x);
 
-/// Appends the shortest round-trip form of x to `out` without a temporary string (the `run` CSV
-/// prints a quarter of a million numbers). As format_number, except that −0 prints as `0`.
+/// Appends the shortest round-trip form of x to `out` without a temporary string. As
+/// format_number, except that −0 prints as `0`.
 void append_number(std::string& out, double x);
+
+/// The most characters write_number writes ("-2.2250738585072014e-308" is 24).
+inline constexpr int max_number_chars = 32;
+
+/// Writes append_number's text of x at `first` (room for max_number_chars) and returns the end:
+/// for the `run` CSV, which prints a quarter of a million numbers into one buffer.
+char* write_number(char* first, double x) noexcept;
 
 /// format_number(*x), or the empty string (CSV: "not applicable") when x is empty.
 [[nodiscard]] std::string format_optional(const std::optional<double>& x);

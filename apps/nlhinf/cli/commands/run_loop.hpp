@@ -164,13 +164,15 @@ inline sim::SimulationOptions options_with(const RunSettings& settings, const In
 /// What a row needs besides the sample: the trim (for the totals) and which columns apply.
 struct RowFormat {
   Trim<double> trim;
-  bool lyapunov = true;        ///< the mode has a Lyapunov function (else `E` is empty)
+  bool lyapunov = true;         ///< the mode has a Lyapunov function (else `E` is empty)
   bool gust_velocities = true;  ///< the gust model has gust velocities (else gu … gr are empty)
 };
 
 class RunCsv {
  public:
-  explicit RunCsv(std::size_t rows) { out_.reserve(rows * 640 + 2048); }
+  /// Room for `rows` rows of ~720 characters (the F-16 gust run's average is 700) and the
+  /// metadata, so that the buffer is not reallocated while rows are written.
+  explicit RunCsv(std::size_t rows) { out_.reserve(rows * 768 + max_row_chars + 2048); }
 
   void comment(const std::string& text) {
     out_ += "# ";
@@ -186,25 +188,30 @@ class RunCsv {
     out_ += '\n';
   }
   void row(double t, const sim::LoopSample<double>& s, const RowFormat& f) {
+    // Written in place: room for every field is made once per row, then cut to what was written.
+    const std::size_t start = out_.size();
+    out_.resize(start + max_row_chars);
+    char* p = out_.data() + start;
     const Trim<double>& trim = f.trim;
-    append_number(out_, t);
-    vector(s.sigma);
-    vector(s.omega);
-    vector(trim.velocity + s.sigma);
-    vector(trim.body_rate + s.omega);
-    vector(s.attitude);
-    vector(s.control);
-    vector(s.disturbance);
+    p = write_number(p, t);
+    p = vector(p, s.sigma);
+    p = vector(p, s.omega);
+    p = vector(p, trim.velocity + s.sigma);
+    p = vector(p, trim.body_rate + s.omega);
+    p = vector(p, s.attitude);
+    p = vector(p, s.control);
+    p = vector(p, s.disturbance);
     if (f.gust_velocities) {
-      vector(s.gust);
+      p = vector(p, s.gust);
     } else {
-      out_ += ",,,,,,";
+      for (int i = 0; i < 6; ++i) *p++ = ',';
     }
-    out_ += ',';
-    append_number(out_, s.h1);
-    out_ += ',';
-    if (f.lyapunov) append_number(out_, s.lyapunov);
-    out_ += '\n';
+    *p++ = ',';
+    p = write_number(p, s.h1);
+    *p++ = ',';
+    if (f.lyapunov) p = write_number(p, s.lyapunov);
+    *p++ = '\n';
+    out_.resize(std::size_t(p - out_.data()));
     ++rows_;
   }
   /// Appends the rows of `other` (formatted apart, e.g. on another thread).
@@ -216,12 +223,16 @@ class RunCsv {
   [[nodiscard]] std::string take() { return std::move(out_); }
 
  private:
+  /// A row's fields: t, 34 vector entries, h1, E (run_columns()), each with its comma and the newline.
+  static constexpr std::size_t max_row_chars = 37 * (max_number_chars + 1) + 1;
+
   template <class V>
-  void vector(const V& v) {
+  static char* vector(char* p, const V& v) {
     for (Eigen::Index i = 0; i < v.size(); ++i) {
-      out_ += ',';
-      append_number(out_, v(i));
+      *p++ = ',';
+      p = write_number(p, v(i));
     }
+    return p;
   }
   std::string out_;
   std::size_t rows_ = 0;
@@ -446,13 +457,13 @@ void run_loop(Context& c, const Loop& loop, MakeNoise make_noise) {
   Outcome closed;
   {
     const Finish finish{pipe};
-    closed = integrate(loop, x0, options, format, closed_feed, c.csv && !piped ? &csv : nullptr,
-                       piped ? &*pipe : nullptr);
+    closed =
+        integrate(loop, x0, options, format, closed_feed, c.csv && !piped ? &csv : nullptr, piped ? &*pipe : nullptr);
   }
   if (closed.samples)
-    result.sampled = SampledRunStatistics{static_cast<long>(closed.samples->samples),
-                                          static_cast<long>(closed.samples->saturated),
-                                          static_cast<long>(closed.samples->rejected)};
+    result.sampled =
+        SampledRunStatistics{static_cast<long>(closed.samples->samples), static_cast<long>(closed.samples->saturated),
+                             static_cast<long>(closed.samples->rejected)};
   if (!closed.report.ok()) integrator_failed(s, closed.report, options.duration, "");
   std::optional<Outcome> twin_parallel;
   if (piped) {
@@ -543,9 +554,9 @@ void run_mode(Context& c, const Mode& mode) {
         d.span = s.vehicle.span.value_or(0.0);
         const auto filter = DrydenFilterd::create({d.airspeed, d.scale_length, d.intensity, d.span}, dt);
         if (!filter.ok())
-          throw ScenarioError({Diagnostic{s.where("gust.model"), "gust.model",
-                                          std::string("the Dryden filters refuse these inputs: ") +
-                                              describe(filter.status())}});
+          throw ScenarioError(
+              {Diagnostic{s.where("gust.model"), "gust.model",
+                          std::string("the Dryden filters refuse these inputs: ") + describe(filter.status())}});
         const sim::DrydenGust<double> gust(filter.value());
         run_controlled(c, sim::ClosedLoop<Mode, sim::DrydenGust<double>>(mode, n, gust), noise_of(gust, seed));
         return;
@@ -560,9 +571,9 @@ void run_mode(Context& c, const Mode& mode) {
       d.correlation_time = *s.gust.correlation_time;
       const auto filter = GaussMarkovFilterd::create(p, dt);
       if (!filter.ok())
-        throw ScenarioError({Diagnostic{s.where("gust.model"), "gust.model",
-                                        std::string("the Gauss-Markov filters refuse these inputs: ") +
-                                            describe(filter.status())}});
+        throw ScenarioError(
+            {Diagnostic{s.where("gust.model"), "gust.model",
+                        std::string("the Gauss-Markov filters refuse these inputs: ") + describe(filter.status())}});
       const sim::GaussMarkovGust<double> gust(filter.value());
       run_controlled(c, sim::ClosedLoop<Mode, sim::GaussMarkovGust<double>>(mode, n, gust), noise_of(gust, seed));
       return;
