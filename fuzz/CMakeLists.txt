@@ -19,7 +19,8 @@ add_executable(fuzz_scenario_loader
   "${cli_dir}/cli/errors.cpp"
   "${cli_dir}/cli/number_format.cpp"
   "${cli_dir}/cli/scenario.cpp"
-  "${cli_dir}/cli/scenario_schema.cpp")
+  "${cli_dir}/cli/scenario_schema.cpp"
+  "${cli_dir}/cli/settings.cpp")
 target_include_directories(fuzz_scenario_loader PRIVATE "${cli_dir}")
 get_target_property(toml_includes tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(fuzz_scenario_loader SYSTEM PRIVATE ${toml_includes})
