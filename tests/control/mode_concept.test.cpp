@@ -98,6 +98,29 @@ typename M::State random_state(test::Random& rng, const Case& c) {
 
 template <class M>
 constexpr int state_size = M::State::RowsAtCompileTime;
+
+// What a mode without a certificate (the open loop) offers instead: no gains and no certificate in
+// its properties, gains that are not read (create() accepts any, even NaN), u = 0 and E = NaN at
+// every state, so there is nothing to bound, group or certify.
+template <class M>
+void check_no_certificate() {
+  using P = Props<M>;
+  STATIC_REQUIRE(P::certificate_size == 0);
+  STATIC_REQUIRE(P::gains.count() == 0);
+  CHECK(std::string(P::certificate_name).empty());
+  CHECK_FALSE(P::has_lyapunov);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const Case& c : cases<M>()) {
+    INFO(c.name);
+    const M mode = make<M>(c.problem, ControlGainsd{nan, -1.0, 0.0});
+    test::Random rng(7);
+    for (int k = 0; k < 20; ++k) {
+      const typename M::State x = random_state<M>(rng, c);
+      CHECK(mode.control(x).isZero(0));
+      CHECK(std::isnan(mode.lyapunov(x)));
+    }
+  }
+}
 // The State holds the attitude (x = [σ; ε; η; ω] of Eq. 35) or not (x = [σ; ω] of Eq. 16).
 template <class M>
 constexpr bool state_holds_attitude = state_size<M> == AttitudeStateLayout::size;
@@ -401,7 +424,7 @@ TEMPLATE_TEST_CASE(
       CHECK(not_certified > 0);
     }
   } else {
-    SUCCEED("no certificate: nothing to bound (the open loop)");
+    check_no_certificate<M>();
   }
 }
 
@@ -455,7 +478,7 @@ TEMPLATE_TEST_CASE(
       }
     }
   } else {
-    SUCCEED("no certificate: no groups (the open loop)");
+    check_no_certificate<M>();
   }
 }
 
@@ -546,7 +569,7 @@ TEMPLATE_TEST_CASE("mode concept: scaled_gain_bounds is margin x the per-equatio
       CHECK(std::isinf(scaled_gain_bounds<M>(p.body, p.trim, w, 1.1).c_sigma));
     }
   } else {
-    SUCCEED("no certificate: no bounds (the open loop)");
+    check_no_certificate<M>();
   }
 }
 

@@ -6,8 +6,9 @@
 # and fails listing every problem as FILE:LINE: what:
 #   (a) "ERRATA n" (n a number, optionally followed by a letter) is cited, and docs/errata.md has
 #       no heading "## ERRATA n — ...";
-#   (b) a file that is not in the repository is named: CONTRACT.md, ERRATA.md, design-choices.md,
-#       or a path into ../shared (this script excepted);
+#   (b) a file that is not in the repository is named: the maintainers' private notes outside the
+#       tree (forbidden_regex below lists them; docs/errata.md and docs/cli.md are their public
+#       counterparts);
 #   (c) a relative markdown link [text](path) or [text](path#anchor) in docs/*.md, docs/dev/*.md or
 #       a README.md points to a file or folder that does not exist (outside code blocks and code
 #       spans; links with a scheme, such as https:, and pure #anchors are not checked);
@@ -148,7 +149,7 @@ else()
 endif()
 
 # --- The checks -------------------------------------------------------------------------------
-set(forbidden_regex "CONTRACT\\.md|ERRATA\\.md|design-choices\\.md|\\.\\./shared")
+set(forbidden_regex "CONTRACT[.]md|ERRATA[.]md|design-choices[.]md|[.][.]/shared")
 set(docs_path_regex "(^|[^A-Za-z0-9_./-])(docs/([A-Za-z0-9_-]+/)*[A-Za-z0-9_.-]+\\.md)")
 set(scanned 0)
 
