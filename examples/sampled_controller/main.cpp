@@ -18,7 +18,7 @@ using V3 = Vector3<double>;
 
 /// The vehicle between two samples: Eq. (14) about the trim (PerturbationDynamics) under the held
 /// command, RK4 in `steps` steps.
-struct Plant {
+struct SimulatedVehicle {
   PerturbationDynamics<double> eq14;
   V3 sigma = V3::Zero(), omega = V3::Zero();  // deviations from trim
 
@@ -67,7 +67,7 @@ int main() {
   constexpr double rate = 100;  // Hz
   constexpr double dt = 1 / rate;
   constexpr long samples = 3000;  // 30 s
-  Plant plant{PerturbationDynamics<double>(body.value(), trim), V3(30, -10, 5), V3(0.05, -0.05, 0.02)};
+  SimulatedVehicle plant{PerturbationDynamics<double>(body.value(), trim), V3(30, -10, 5), V3(0.05, -0.05, 0.02)};
   const double start = std::hypot(plant.sigma.norm(), plant.omega.norm());
   long saturated = 0, rejected = 0;
   bool within_limits = true;

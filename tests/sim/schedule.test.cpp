@@ -225,6 +225,14 @@ TEST_CASE(
   CHECK(m.final_omega == Approx(0.02).epsilon(1e-15));
   CHECK(m.final_attitude_deg == Approx(0.5 * 180 / 3.141592653589793).epsilon(1e-13));
   CHECK(m.final_lyapunov == Approx(loop.sample(c).lyapunov).epsilon(1e-15));
+  // Peak demands: the largest ‖u_σ‖ and ‖u_ω‖ of the law at the observed states (each its own
+  // maximum: the force and the moment may peak at different outputs).
+  const auto force = [&](const Loop::State& x) { return loop.control(x).head<3>().norm(); };
+  const auto moment = [&](const Loop::State& x) { return loop.control(x).tail<3>().norm(); };
+  CHECK(m.peak_force == std::max({force(a), force(b), force(c)}));
+  CHECK(m.peak_moment == std::max({moment(a), moment(b), moment(c)}));
+  CHECK(m.peak_force == force(b));  // σ = 30 ft/s
+  CHECK(m.peak_force > 0);
   // The peaks are over the observed outputs only: the final state alone does not enter them.
   sim::MetricsRecorder<Loop> only_a(loop);
   only_a.observe(a);

@@ -26,4 +26,10 @@ struct UnitSymbols {
                                  : UnitSymbols{"imperial", "slug", "ft", "ft/s", "lbf", "ft*lbf", "slug*ft^2"};
 }
 
+/// Standard gravity g0 = 9.80665 m/s² (CGPM 1901) in `units`: 9.80665 / 0.3048 ft/s² in imperial.
+/// For load factors, ‖u_σ‖ / (m_s g0).
+[[nodiscard]] constexpr double standard_gravity(UnitSystem units) noexcept {
+  return units == UnitSystem::si ? 9.80665 : 9.80665 / 0.3048;
+}
+
 }  // namespace nlhinf

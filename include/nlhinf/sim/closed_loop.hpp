@@ -64,7 +64,8 @@ struct LoopSample {
 
 /// The closed loop ẋ = f(x, n) for the held gust noise n (see the file comment for x).
 ///
-/// The vehicle is Eq. (14) about the mode's trim (PerturbationDynamics) with u + d; the mode gives
+/// The vehicle is Eq. (14) about the mode's trim (PerturbationDynamics) with u + d (the mode's
+/// vehicle, or another plant: with_plant); the mode gives
 /// u (or u = 0 for the open-loop twin, `uncontrolled()`); the gust model gives d from its states
 /// and the vehicle's total Σ = Σ0 + σ, Ω = Ω0 + ω. The attitude follows Eq. (34) with Ω.
 template <class Mode, class Gust>
@@ -115,6 +116,23 @@ class ClosedLoop {
   [[nodiscard]] const Gust& gust() const noexcept { return gust_; }
   /// False for the open-loop twin (u = 0).
   [[nodiscard]] bool controlled() const noexcept { return controlled_; }
+  /// The true vehicle the loop flies (the mode's model unless with_plant() changed it).
+  [[nodiscard]] const MassProperties<Scalar>& plant() const noexcept { return vehicle_.body(); }
+
+  /// The same loop flying another vehicle than the one its law was designed for (model error):
+  /// Eq. (14) with the plant's m_s and I_M, about the same trim Σ0, Ω0. The law still adds its
+  /// deviations to the model's trim force and moment (below Eq. 13), so the plant also feels the
+  /// constant excess u_Σ0(model) − u_Σ0(plant), u_Ω0(model) − u_Ω0(plant): the trim is then not
+  /// its equilibrium unless Ω0 = 0 (docs/robustness.md). The controller, the performance output,
+  /// E and the normalization stay the model's.
+  [[nodiscard]] ClosedLoop with_plant(const MassProperties<Scalar>& plant) const noexcept {
+    ClosedLoop loop = *this;
+    loop.vehicle_ = PerturbationDynamics<Scalar>(plant, trim());
+    loop.trim_excess_.template head<3>() = trim_force(body(), trim()) - trim_force(plant, trim());
+    loop.trim_excess_.template tail<3>() = trim_moment(body(), trim()) - trim_moment(plant, trim());
+    loop.has_trim_excess_ = !loop.trim_excess_.isZero(Scalar(0));
+    return loop;
+  }
 
   /// The same loop with u = 0 (the open-loop twin of the metrics): same vehicle, gust model and
   /// performance output; E is still the mode's.
@@ -162,7 +180,7 @@ class ClosedLoop {
 
   /// d at x: the gust model's body-axis force and moment (zero without a gust).
   [[nodiscard]] Vector6<Scalar> disturbance(const State& x) const noexcept {
-    return gust_.disturbance(body(), trim(), trim().velocity + x.template segment<3>(sigma_index),
+    return gust_.disturbance(plant(), trim(), trim().velocity + x.template segment<3>(sigma_index),
                              trim().body_rate + x.template segment<3>(omega_index), gust_state(x));
   }
 
@@ -244,8 +262,9 @@ class ClosedLoop {
     } else if (controlled_) {
       u = mode_.control(xm);
     }
-    const Vector6<Scalar> d = gust_.disturbance(body(), trim(), trim().velocity + dev.sigma, total_rate, xg);
-    const Vector6<Scalar> ud = u + d;
+    const Vector6<Scalar> d = gust_.disturbance(plant(), trim(), trim().velocity + dev.sigma, total_rate, xg);
+    Vector6<Scalar> ud = u + d;
+    if (has_trim_excess_) ud += trim_excess_;  // a plant other than the model (with_plant)
     const RigidBodyRates<Scalar> rates =
         vehicle_(dev.sigma, dev.omega, Vector3<Scalar>(ud.template head<3>()), Vector3<Scalar>(ud.template tail<3>()));
     dx.template segment<3>(sigma_index) = rates.velocity;   // Eq. (14a)
@@ -277,6 +296,8 @@ class ClosedLoop {
   PerturbationDynamics<Scalar> vehicle_;  // Eq. (14) about the mode's trim
   Gust gust_;
   bool controlled_ = true;
+  bool has_trim_excess_ = false;
+  Vector6<Scalar> trim_excess_ = Vector6<Scalar>::Zero();  ///< model's trim force, moment − the plant's
   Scalar inverse_time_ = Scalar(1);
   Scalar inverse_force_ = Scalar(1);
   Scalar inverse_moment_ = Scalar(1);

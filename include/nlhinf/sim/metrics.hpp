@@ -28,6 +28,8 @@ struct Metrics {
   double final_attitude_deg = 0;    ///< D(T) = 2 arccos|η| (Eq. 36) in degrees
   double final_lyapunov = 0;        ///< E(x(T)), physical (NaN without a Lyapunov function)
   double max_quaternion_drift = 0;  ///< max over the output times of |‖q‖ − 1|
+  double peak_force = 0;            ///< max over the output times of ‖u_σ‖, the force demanded (physical)
+  double peak_moment = 0;           ///< max over the output times of ‖u_ω‖, the moment demanded (physical)
 };
 
 /// Accumulates a run's metrics: observe() at every output time (the sink of sim::simulate), then
@@ -42,13 +44,17 @@ class MetricsRecorder {
   /// The state at an output time.
   void observe(const State& x) noexcept {
     const auto p = loop_->performance(x);
-    observe(double(p.h1), double(p.h1_bar), double(Loop::attitude(x).norm()));
+    const auto u = loop_->control(x);
+    observe(double(p.h1), double(p.h1_bar), double(Loop::attitude(x).norm()), double(u.template head<3>().norm()),
+            double(u.template tail<3>().norm()));
   }
-  /// The same from values already computed (a CSV row's sample).
-  void observe(double h1, double h1_bar, double attitude_norm) noexcept {
+  /// The same from values already computed (a CSV row's sample): h1, h̄1, ‖q‖, ‖u_σ‖, ‖u_ω‖.
+  void observe(double h1, double h1_bar, double attitude_norm, double force, double moment) noexcept {
     m_.peak_h1 = std::max(m_.peak_h1, h1);
     m_.peak_h1_bar = std::max(m_.peak_h1_bar, h1_bar);
     m_.max_quaternion_drift = std::max(m_.max_quaternion_drift, std::abs(attitude_norm - 1));
+    m_.peak_force = std::max(m_.peak_force, force);
+    m_.peak_moment = std::max(m_.peak_moment, moment);
   }
 
   /// The metrics of the run that ended at x(T), T = `duration`.

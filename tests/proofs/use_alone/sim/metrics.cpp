@@ -1,7 +1,7 @@
 #include <nlhinf/sim/metrics.hpp>
 
 namespace {
-// What MetricsRecorder reads of a loop: performance(x), attitude(x), sample(x), normalization().
+// What MetricsRecorder reads of a loop: performance(x), control(x), attitude(x), sample(x), normalization().
 struct Tiny {
   using Scalar = double;
   using State = Eigen::Matrix<double, 8, 1>;
@@ -18,6 +18,7 @@ struct Tiny {
     [[nodiscard]] double time() const noexcept { return 0.5; }
   };
   [[nodiscard]] Performance performance(const State& x) const noexcept { return {x.norm(), 2 * x.norm()}; }
+  [[nodiscard]] nlhinf::Vector6<double> control(const State& x) const noexcept { return x.head<6>(); }
   [[nodiscard]] static nlhinf::Quaternion<double> attitude(const State& x) noexcept { return x.head<4>(); }
   [[nodiscard]] Sample sample(const State& x) const noexcept {
     return {x.head<3>(), x.segment<3>(1), x.head<4>(), x(0), x.tail<4>()};
@@ -33,7 +34,8 @@ template class nlhinf::sim::MetricsRecorder<Tiny>;
   nlhinf::sim::MetricsRecorder<Tiny> recorder(loop);
   const Tiny::State x = Tiny::State::Ones();
   recorder.observe(x);
-  recorder.observe(1.0, 2.0, 1.0);
+  recorder.observe(1.0, 2.0, 1.0, 3.0, 4.0);
   const nlhinf::sim::Metrics m = recorder.finish(x, 2.0);
-  return m.rms_h1 + m.rms_h1_bar + m.l2_gain + m.peak_h1 + m.final_attitude_deg + m.max_quaternion_drift;
+  return m.rms_h1 + m.rms_h1_bar + m.l2_gain + m.peak_h1 + m.final_attitude_deg + m.max_quaternion_drift +
+         m.peak_force + m.peak_moment;
 }

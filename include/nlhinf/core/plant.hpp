@@ -1,0 +1,95 @@
+#pragma once
+/// @file
+/// The plant: the vehicle the controller actually flies, as opposed to the model its law was
+/// designed for (Sec. III). The paper's certificate assumes the plant is the model, with ideal
+/// force and moment actuators and no delay; a Plant states how the true vehicle differs — its own
+/// m_s and I_M, a lag per control channel between the commanded and the applied force or moment,
+/// and a pure transport delay of the whole command (docs/robustness.md).
+///
+/// Actuator of channel j (fx, fy, fz, l, m, n), applied a_j for commanded v_j:
+///   ideal          a_j = v_j                                   (τ_j = 0 and ω_j = 0)
+///   first order    τ_j ȧ_j = v_j − a_j                         (τ_j > 0)
+///   second order   ä_j = ω_j² (v_j − a_j) − 2 ζ_j ω_j ȧ_j       (ω_j > 0)
+/// each with unit static gain. The delay τ_d shifts the command: v(t) = u(t − τ_d).
+
+#include "nlhinf/core/mass_properties.hpp"
+#include "nlhinf/core/types.hpp"
+#include "nlhinf/detail/finite.hpp"
+
+namespace nlhinf {
+
+/// A factor on the model's mass or inertia (plant.mass_scale, plant.inertia_scale): finite, > 0.
+template <class Scalar>
+[[nodiscard]] constexpr bool is_valid_plant_scale(Scalar x) noexcept {
+  return detail::is_finite(x) && x > Scalar(0);
+}
+/// An actuator time constant or a delay (s): finite, ≥ 0 (0: none).
+template <class Scalar>
+[[nodiscard]] constexpr bool is_valid_lag(Scalar x) noexcept {
+  return detail::is_finite(x) && x >= Scalar(0);
+}
+/// A second-order actuator's natural frequency ω (rad/s): finite, > 0.
+template <class Scalar>
+[[nodiscard]] constexpr bool is_valid_actuator_frequency(Scalar x) noexcept {
+  return detail::is_finite(x) && x > Scalar(0);
+}
+/// A second-order actuator's damping ratio ζ: finite, > 0 (ζ = 0 would never settle).
+template <class Scalar>
+[[nodiscard]] constexpr bool is_valid_actuator_damping(Scalar x) noexcept {
+  return detail::is_finite(x) && x > Scalar(0);
+}
+
+/// The order of one channel's actuator.
+enum class ActuatorOrder { ideal, first, second };
+
+/// The six actuators, one per control channel [fx, fy, fz, l, m, n] (see the file comment).
+template <class Scalar>
+struct Actuators {
+  Vector6<Scalar> time_constant = Vector6<Scalar>::Zero();      ///< τ_j (s), first order when > 0
+  Vector6<Scalar> natural_frequency = Vector6<Scalar>::Zero();  ///< ω_j (rad/s), second order when > 0
+  Vector6<Scalar> damping = Vector6<Scalar>::Zero();            ///< ζ_j of a second-order channel
+
+  /// The order of channel j: second when ω_j > 0, else first when τ_j > 0, else ideal.
+  [[nodiscard]] ActuatorOrder order(int j) const noexcept {
+    if (natural_frequency(j) > Scalar(0)) return ActuatorOrder::second;
+    if (time_constant(j) > Scalar(0)) return ActuatorOrder::first;
+    return ActuatorOrder::ideal;
+  }
+  /// The number of actuator states: 1 per first-order channel, 2 per second-order one.
+  [[nodiscard]] int state_count() const noexcept {
+    int n = 0;
+    for (int j = 0; j < 6; ++j) n += order(j) == ActuatorOrder::second ? 2 : order(j) == ActuatorOrder::first ? 1 : 0;
+    return n;
+  }
+  /// Whether every channel applies its command at once.
+  [[nodiscard]] bool ideal() const noexcept { return state_count() == 0; }
+  /// Whether every parameter obeys its rule (τ ≥ 0; ω > 0 with ζ > 0, or both 0).
+  [[nodiscard]] bool valid() const noexcept {
+    for (int j = 0; j < 6; ++j) {
+      if (!is_valid_lag(time_constant(j))) return false;
+      const bool second = natural_frequency(j) != Scalar(0) || damping(j) != Scalar(0);
+      if (second && !(is_valid_actuator_frequency(natural_frequency(j)) && is_valid_actuator_damping(damping(j))))
+        return false;
+    }
+    return true;
+  }
+};
+
+using Actuatorsd = Actuators<double>;
+using Actuatorsf = Actuators<float>;
+
+/// The true vehicle: its mass properties, actuators and transport delay.
+template <class Scalar>
+struct Plant {
+  MassProperties<Scalar> body;  ///< the true m_s and I_M
+  Actuators<Scalar> actuators;  ///< ideal unless given
+  Scalar delay = Scalar(0);     ///< τ_d (s) of every channel's command
+
+  /// The model itself: `body`, ideal actuators, no delay.
+  [[nodiscard]] static Plant of(const MassProperties<Scalar>& model) noexcept { return Plant{model, {}, Scalar(0)}; }
+};
+
+using Plantd = Plant<double>;
+using Plantf = Plant<float>;
+
+}  // namespace nlhinf
