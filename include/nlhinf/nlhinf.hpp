@@ -20,11 +20,15 @@
 #include "nlhinf/core/mass_properties.hpp"
 #include "nlhinf/core/matrix_exponential.hpp"
 #include "nlhinf/core/normalization.hpp"
+#include "nlhinf/core/plant.hpp"
 #include "nlhinf/core/rigid_body.hpp"
 #include "nlhinf/core/status.hpp"
 #include "nlhinf/core/types.hpp"
 #include "nlhinf/core/units.hpp"
 #include "nlhinf/core/weights.hpp"
+
+#include "nlhinf/analysis/loop_linearization.hpp"
+#include "nlhinf/analysis/margins.hpp"
 
 #include "nlhinf/control/attitude_state.hpp"
 #include "nlhinf/control/gain_bounds.hpp"
