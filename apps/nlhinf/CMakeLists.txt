@@ -22,6 +22,7 @@ add_library(nlhinf_cli STATIC
   cli/commands/commands.cpp
   cli/commands/design.cpp
   cli/commands/linearize.cpp
+  cli/commands/margins.cpp
   cli/commands/run.cpp
   cli/commands/run_report.cpp
   cli/commands/sweep.cpp

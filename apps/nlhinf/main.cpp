@@ -52,7 +52,7 @@ void add_scenario_options(CLI::App& command, CommandOptions& options, bool with_
       ->allow_extra_args(false);
 }
 
-const std::vector<std::string> kCommands{"check", "design", "run", "sweep", "linearize"};
+const std::vector<std::string> kCommands{"check", "design", "run", "sweep", "linearize", "margins"};
 
 /// "unknown command 'rn' (did you mean 'run'?)", for a first argument that is no command.
 std::string unknown_command(const std::string& name) {
@@ -66,7 +66,8 @@ std::string unknown_command(const std::string& name) {
     }
   }
   std::string text = "unknown command '" + name + "'";
-  text += best.empty() ? " (commands: check, design, run, sweep, linearize)" : " (did you mean '" + best + "'?)";
+  text +=
+      best.empty() ? " (commands: check, design, run, sweep, linearize, margins)" : " (did you mean '" + best + "'?)";
   return text;
 }
 
@@ -123,6 +124,14 @@ int run(int argc, char** argv) {
       app.add_subcommand("linearize", "A, B1, B2 of Eq. (15) at the trim, physical units: matrix,row,col,value");
   add_scenario_options(*linearize, options, true);
   linearize->callback([&] { nlhinf::cli::run_linearize(options); });
+
+  CLI::App* margins = app.add_subcommand(
+      "margins",
+      "Stability margins at the trim, loop broken at the plant input: gain, phase, delay and disk margins per "
+      "channel and for all six at once (one CSV row each)");
+  add_scenario_options(*margins, options, true);
+  margins->footer("Columns and definitions: docs/cli.md; the plant analysed: [plant] in docs/scenario-format.md.");
+  margins->callback([&] { nlhinf::cli::run_margins(options, std::cerr); });
 
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;

@@ -2,7 +2,7 @@
 # the built binary through run_cli.cmake, each named after what it proves.
 
 nlhinf_add_catch_test(cli_unit
-  SOURCES format.test.cpp output.test.cpp scenario.test.cpp design.test.cpp run.test.cpp
+  SOURCES format.test.cpp output.test.cpp scenario.test.cpp design.test.cpp run.test.cpp plant.test.cpp
   LIBRARIES nlhinf_cli)
 target_compile_definitions(cli_unit PRIVATE
   NLHINF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -241,6 +241,29 @@ nlhinf_cli_test("linearize -o writes the same bytes as stdout"
   ARGS linearize ${_scenarios}/lynx_hover.toml -o @WORK@/lin.csv
   FILES lin.csv RERUN linearize ${_scenarios}/lynx_hover.toml COMPARE lin.csv)
 
+# ---- margins and [plant] -------------------------------------------------------------------------
+nlhinf_cli_test("margins prints the metadata, the header and 7 rows: fx, fy, fz, l, m, n, all"
+  ARGS margins ${_scenarios}/lynx_hover.toml
+  STDOUT "\n# units: imperial" "\n# loop: mode hover at the trim, broken at the plant input \\(9 states"
+         "\n# plant: the model, ideal actuators, delay 0 s\n" "\n# closed loop: stable"
+         "\nloop,crossover_rad_s,phase_margin_deg,gain_margin_db,gain_margin_low_db,delay_margin_s,disk_alpha,disk_gain_margin_db,disk_phase_margin_deg\nfx,"
+         "\nall,,,,,[0-9.e-]+,[0-9.]+,[0-9.]+,[0-9.]+\n$"
+  STDERR_NOT "warning" CSV_ROWS 7 CSV "loop=^fx$" "phase_margin_deg=^(90|89\\.9999)" "gain_margin_db=^inf$" "gain_margin_low_db=^-inf$")
+nlhinf_cli_test("margins -o writes the same bytes as stdout, with a plant that has actuators and a delay"
+  ARGS margins ${_scenarios}/lynx_hover.toml --set plant.actuator_time_constant=0.005 --set plant.delay=0.0002 -o @WORK@/m.csv
+  FILES m.csv RERUN margins ${_scenarios}/lynx_hover.toml --set plant.actuator_time_constant=0.005 --set plant.delay=0.0002
+  COMPARE m.csv)
+nlhinf_cli_test("margins of a loop that the delay destabilizes: the rows, and a warning that they do not apply"
+  ARGS margins ${_scenarios}/lynx_hover.toml --set plant.delay=0.01
+  STDOUT "\n# closed loop: NOT stable" STDERR "warning: the linearized closed loop is not stable" CSV_ROWS 7)
+nlhinf_cli_test("run with a plant delay is exit 3 naming plant.delay (not simulated yet), and writes no file"
+  ARGS run ${_scenarios}/lynx_hover_gauss_markov.toml --set plant.delay=0.01 -o @WORK@/out.csv EXIT 3
+  STDERR "--set plant.delay: the simulation does not model actuator dynamics or a delay yet" NO_FILES)
+nlhinf_cli_test("run with plant.mass_scale: the summary gives the peak demand as force, load factor and moment"
+  ARGS run ${_gust} --set simulation.duration=0.5 --set plant.mass_scale=1.1 -o @WORK@/out.csv
+  STDERR "\n  peak demand: \\|u_sigma\\| = [0-9.e+]+ lbf \\(load factor \\|u_sigma\\|/\\(m_s g\\) = [0-9.e+]+\\), \\|u_omega\\| = [0-9.e+]+ ft\\*lbf\n"
+  FILES out.csv)
+
 # ---- output failures -------------------------------------------------------------------------
 nlhinf_cli_test("-o into a missing folder is a file I/O error (exit 6) naming the path, and creates nothing"
   ARGS design ${_scenarios}/f16_velocity_body_rate.toml -o @WORK@/missing/out.csv EXIT 6
@@ -295,7 +318,7 @@ foreach(case_file IN LISTS _bad_cases)
     message(FATAL_ERROR "${case_file}: a bad-input case needs a '# case:' line and at least one '# expect:' line")
   endif()
   foreach(command IN LISTS commands)
-    if(NOT command MATCHES "^(check|run|design|sweep)$")
+    if(NOT command MATCHES "^(check|run|design|sweep|margins|linearize)$")
       message(FATAL_ERROR "${case_file}: unknown command '${command}' in '# commands:'")
     endif()
     set(shown_command "${command}")
@@ -317,7 +340,7 @@ foreach(doc scenario csv)
   if(doc STREQUAL "scenario")
     set(name "cli: docs/scenario-format.md documents every key of the schema, and its complete examples pass check")
   else()
-    set(name "cli: docs/csv-format.md documents every column and metadata line of design, run, sweep and linearize")
+    set(name "cli: docs/csv-format.md documents every column and metadata line of design, run, sweep, linearize and margins")
   endif()
   add_test(NAME "${name}"
            COMMAND ${CMAKE_COMMAND} -DNLHINF=$<TARGET_FILE:nlhinf_app> -DSOURCE=${PROJECT_SOURCE_DIR}

@@ -1,5 +1,5 @@
 # One case of the bad-input corpus (tests/data/bad/*.toml) against one command. Invoked by ctest as
-#   cmake -DNLHINF=<binary> -DCASE_FILE=<case> -DVERB=<check|run|design|sweep> -DWORK=<folder>
+#   cmake -DNLHINF=<binary> -DCASE_FILE=<case> -DVERB=<check|run|design|sweep|margins|linearize> -DWORK=<folder>
 #         -P bad_input.cmake
 #
 # A case is a scenario file whose comment lines say what must happen (see tests/data/bad/README.md):
@@ -131,7 +131,7 @@ foreach(a IN LISTS args)
   list(APPEND command_line ${parts})
 endforeach()
 set(with_output FALSE)
-if(VERB STREQUAL "run" OR VERB STREQUAL "design" OR VERB STREQUAL "sweep")
+if(VERB MATCHES "^(run|design|sweep|margins|linearize)$")
   set(with_output TRUE)
   list(APPEND command_line -o "${WORK}/out/out.csv")
 endif()

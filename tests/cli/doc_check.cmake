@@ -4,7 +4,7 @@
 #   `[table]`, a key as `key` relative to its section, e.g. `inertia.xz`), and each complete
 #   example in it (a ```toml block starting with "schema = 1") passes `nlhinf check`, written in
 #   a folder whose ../vehicles/ is data/vehicles/.
-# MODE=csv: docs/csv-format.md names every column the tool prints (design, run, linearize, sweep)
+# MODE=csv: docs/csv-format.md names every column the tool prints (design, run, linearize, sweep, margins)
 #   and every kind of metadata line.
 cmake_minimum_required(VERSION 3.25)
 
@@ -96,6 +96,7 @@ elseif(MODE STREQUAL "csv")
     "design|${scenarios}/f16_velocity_attitude.toml"
     "run|${scenarios}/f16_gust_L1750.toml|--set|simulation.duration=0.02|--set|controller.rho_u=1"
     "linearize|${scenarios}/f16_velocity_body_rate.toml"
+    "margins|${scenarios}/lynx_hover.toml"
     "sweep|${scenarios}/f16_gust_L1750.toml|--set|simulation.duration=0.02|--set|sweep.parameter=\"gust.seed\"|--set|sweep.values=[1, 2]")
   foreach(r IN LISTS runs)
     string(REPLACE "|" ";" argv "${r}")

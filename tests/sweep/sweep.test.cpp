@@ -112,8 +112,10 @@ TEST_CASE("sweep: a point whose integration fails is a row with status integrato
   REQUIRE(r.messages[0].find("t = ") != std::string::npos);
   for (const auto& row : r.table.rows()) {
     REQUIRE(row.size() == r.table.columns().size());
-    REQUIRE(row.back() == "integrator_failure");
+    REQUIRE(row[column(r.table, "status")] == "integrator_failure");
     REQUIRE(row[column(r.table, "rms_h1")].empty());
+    REQUIRE(row[column(r.table, "peak_force")].empty());
+    REQUIRE(row.back().empty());  // peak_moment, the last column
   }
 }
 

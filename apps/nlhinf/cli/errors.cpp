@@ -31,7 +31,8 @@ std::string Location::str() const {
 std::string Diagnostic::str() const {
   std::string out = where.str();
   if (!out.empty()) out += ": ";
-  if (!key.empty()) out += key + ": ";
+  // "--set KEY" already names the key.
+  if (!key.empty() && !(where.line == 0 && where.file == "--set " + key)) out += key + ": ";
   return out + message;
 }
 

@@ -510,10 +510,11 @@ Location inertia_location(const Reader& r) {
   return best;
 }
 
-void validate_vehicle(Reader& r, Scenario& s) {
+/// True when the model's m_s and I_M are valid (s.vehicle.body set).
+bool validate_vehicle(Reader& r, Scenario& s) {
   if (!r.present("vehicle")) {
     r.missing("vehicle", "[vehicle] with mass and inertia, or file = \"PATH\" of a vehicle file");
-    return;
+    return false;
   }
   VehicleSpec& v = s.vehicle;
   (void)r.string("vehicle.file");  // type check only: the loader has already opened a valid one
@@ -529,7 +530,7 @@ void validate_vehicle(Reader& r, Scenario& s) {
 
   if (!r.present("vehicle.inertia")) {
     r.missing("vehicle.inertia", "inertia = { xx, yy, zz, xy, xz, yz } (slug*ft^2 or kg*m^2)");
-    return;
+    return false;
   }
   // Moments are required; products default to 0 (a vehicle with a plane of symmetry has xy = yz = 0).
   const auto component = [&](const char* key, bool required) -> std::optional<double> {
@@ -542,14 +543,14 @@ void validate_vehicle(Reader& r, Scenario& s) {
   const auto xx = component("vehicle.inertia.xx", true), yy = component("vehicle.inertia.yy", true),
              zz = component("vehicle.inertia.zz", true), xy = component("vehicle.inertia.xy", false),
              xz = component("vehicle.inertia.xz", false), yz = component("vehicle.inertia.yz", false);
-  if (!all(mass, xx, yy, zz, xy, xz, yz)) return;
+  if (!all(mass, xx, yy, zz, xy, xz, yz)) return false;
 
   v.mass = *mass;
   v.inertia = InertiaComponentsd{*xx, *yy, *zz, *xy, *xz, *yz};
   const auto body = MassPropertiesd::create(v.mass, v.inertia);  // ERRATA 9: products with a minus sign
   if (body.ok()) {
     v.body = body.value();
-    return;
+    return true;
   }
   const Vector3<double> values = detail::symmetric_eigenvalues(inertia_matrix(v.inertia));
   const std::string matrix =
@@ -563,6 +564,111 @@ void validate_vehicle(Reader& r, Scenario& s) {
     r.problem_at(inertia_location(r), "vehicle.inertia",
                  std::string(describe(body.status())) + matrix + "; all must be > 0)");
   }
+  return false;
+}
+
+/// A [plant] channels key: one number for all six channels or six values (`out` unchanged unless
+/// it returns true).
+bool read_channels(Reader& r, std::string_view key, Vector6<double>& out) {
+  const toml::node* n = r.node(key);
+  if (n == nullptr) return false;
+  const KeySpec& spec = *find_key(key);
+  if (n->as_array() == nullptr) {
+    const std::optional<double> x = r.number(key);
+    if (!x) return false;
+    out.setConstant(*x);
+    return true;
+  }
+  const toml::array& a = *n->as_array();
+  if (a.size() != 6) {
+    r.problem(key, "expected " + describe_expected(spec) + " (got an array of " + std::to_string(a.size()) + ")");
+    return false;
+  }
+  Vector6<double> v;
+  for (std::size_t i = 0; i < 6; ++i) {
+    const toml::node& e = *a.get(i);
+    double x = 0;
+    const std::string message = read_number(e, spec, x);
+    if (!message.empty()) {
+      Location at = location_of(e.source());
+      if (at.line == 0) at = r.where(key);  // a --set value: no positions
+      r.problem_at(at, key, "element " + std::to_string(i + 1) + ": " + message);
+      return false;
+    }
+    v(static_cast<Eigen::Index>(i)) = x;
+  }
+  out = v;
+  return true;
+}
+
+/// [plant] (core/plant.hpp): the true vehicle as the model scaled or given anew, its actuators and
+/// its delay. Needs a valid [vehicle] (the model it departs from).
+void validate_plant(Reader& r, Scenario& s, bool vehicle_ok) {
+  PlantSpec& p = s.plant;
+  p.plant = Plantd::of(s.vehicle.body);
+  if (!r.present("plant")) return;
+  p.given = true;
+  const auto exclusive = [&](const char* a, const char* b) {
+    if (r.present(a) && r.present(b))
+      r.problem(b, std::string("give either plant.") + (a + 6) + " or plant." + (b + 6) + ", not both");
+  };
+  exclusive("plant.mass", "plant.mass_scale");
+  exclusive("plant.inertia", "plant.inertia_scale");
+  exclusive("plant.actuator_time_constant", "plant.actuator_natural_frequency");
+
+  double mass = s.vehicle.mass;
+  if (const auto m = r.number("plant.mass")) mass = *m;
+  if (const auto k = r.number("plant.mass_scale")) mass = s.vehicle.mass * *k;
+  InertiaComponentsd inertia = s.vehicle.inertia;
+  if (const auto k = r.number("plant.inertia_scale")) {
+    inertia = InertiaComponentsd{inertia.xx * *k, inertia.yy * *k, inertia.zz * *k,
+                                 inertia.xy * *k, inertia.xz * *k, inertia.yz * *k};
+  }
+  bool inertia_ok = true;
+  if (r.present("plant.inertia")) {
+    // A full I_M of the true vehicle: moments required, products 0 unless given (as [vehicle]).
+    const auto component = [&](const char* key, bool required) -> std::optional<double> {
+      if (!r.present(key)) {
+        if (required) r.missing(key, "a number: a moment of inertia of the true vehicle");
+        return required ? std::nullopt : std::optional<double>(0.0);
+      }
+      return r.number(key);
+    };
+    const auto xx = component("plant.inertia.xx", true), yy = component("plant.inertia.yy", true),
+               zz = component("plant.inertia.zz", true), xy = component("plant.inertia.xy", false),
+               xz = component("plant.inertia.xz", false), yz = component("plant.inertia.yz", false);
+    inertia_ok = all(xx, yy, zz, xy, xz, yz);
+    if (inertia_ok) inertia = InertiaComponentsd{*xx, *yy, *zz, *xy, *xz, *yz};
+  }
+  if (inertia_ok && vehicle_ok) {
+    const auto body = MassPropertiesd::create(mass, inertia);  // ERRATA 9: products with a minus sign
+    if (body.ok()) {
+      p.plant.body = body.value();
+      p.model_error =
+          !(body.value().mass() == s.vehicle.body.mass() && body.value().inertia() == s.vehicle.body.inertia());
+    } else {
+      const char* key = body.status() == Status::non_positive_mass ? "plant.mass"
+                        : r.present("plant.inertia")               ? "plant.inertia"
+                                                                   : "plant.inertia_scale";
+      r.problem(key, std::string("the true vehicle's mass properties are refused: ") + describe(body.status()));
+    }
+  }
+
+  Actuatorsd& a = p.plant.actuators;
+  (void)read_channels(r, "plant.actuator_time_constant", a.time_constant);
+  const bool frequency = read_channels(r, "plant.actuator_natural_frequency", a.natural_frequency);
+  const bool damping = read_channels(r, "plant.actuator_damping", a.damping);
+  if (r.present("plant.actuator_natural_frequency") != r.present("plant.actuator_damping")) {
+    const char* given =
+        r.present("plant.actuator_damping") ? "plant.actuator_damping" : "plant.actuator_natural_frequency";
+    r.problem(given,
+              "a second-order actuator needs both plant.actuator_natural_frequency (rad/s) and "
+              "plant.actuator_damping");
+  } else if (frequency != damping) {
+    a.natural_frequency.setZero();  // one of the two was refused (reported): no half-second-order model
+    a.damping.setZero();
+  }
+  if (const auto d = r.number("plant.delay")) p.plant.delay = *d;
 }
 
 void validate_trim(Reader& r, Scenario& s, bool& trim_ok) {
@@ -865,7 +971,7 @@ void validate_sweep(Reader& r, Scenario& s) {
     const KeySpec& spec = *swept;
     ok = r.for_each_element("sweep.values", [&](const toml::node& e) -> std::string {
       std::string message;
-      if (spec.kind == ValueKind::number) {
+      if (spec.kind == ValueKind::number || spec.kind == ValueKind::channels) {  // a channels key: one for all six
         double x = 0;
         message = read_number(e, spec, x);
         if (message.empty()) sweep.values.emplace_back(x);
@@ -1026,7 +1132,8 @@ Scenario load_scenario_text(std::string_view text, const std::string& display_pa
   s.vehicle.file = vehicle_file;
   bool trim_ok = false;
   validate_top(reader, s);
-  validate_vehicle(reader, s);
+  const bool vehicle_ok = validate_vehicle(reader, s);
+  validate_plant(reader, s, vehicle_ok);
   validate_trim(reader, s, trim_ok);
   validate_controller(reader, s, trim_ok);
   validate_initial(reader, s);

@@ -33,6 +33,7 @@
 #include <nlhinf/core/gains.hpp>
 #include <nlhinf/core/mass_properties.hpp>
 #include <nlhinf/core/normalization.hpp>
+#include <nlhinf/core/plant.hpp>
 #include <nlhinf/core/rigid_body.hpp>
 #include <nlhinf/core/units.hpp>
 #include <nlhinf/core/weights.hpp>
@@ -51,6 +52,17 @@ struct VehicleSpec {
   nlhinf::InertiaComponents<double> inertia;  ///< as printed; I_M = inertia_matrix(inertia)
   std::optional<double> span;                 ///< wing span b (rotor diameter for a helicopter)
   nlhinf::MassPropertiesd body;               ///< validated m_s, I_M
+};
+
+/// [plant]: the true vehicle (core/plant.hpp); absent, it is the model ([vehicle]) with ideal
+/// actuators and no delay. Physical units of the file.
+struct PlantSpec {
+  bool given = false;        ///< [plant] present
+  bool model_error = false;  ///< the plant's m_s or I_M differs from the model's
+  nlhinf::Plantd plant;      ///< validated: body, actuators, delay
+
+  /// Whether the plant has actuator dynamics or a delay (what only `margins` analyses so far).
+  [[nodiscard]] bool dynamic() const noexcept { return !plant.actuators.ideal() || plant.delay > 0; }
 };
 
 /// [trim], physical units.
@@ -127,6 +139,7 @@ struct Scenario {
   int schema = 1;
   UnitSystem units = UnitSystem::imperial;
   VehicleSpec vehicle;
+  PlantSpec plant;
   TrimSpec trim;
   ControllerSpec controller;
   InitialSpec initial;

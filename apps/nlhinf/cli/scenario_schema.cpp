@@ -6,6 +6,7 @@
 #include <nlhinf/control/sampled_controller.hpp>
 #include <nlhinf/core/mass_properties.hpp>
 #include <nlhinf/core/normalization.hpp>
+#include <nlhinf/core/plant.hpp>
 #include <nlhinf/core/weights.hpp>
 #include <nlhinf/design/problem.hpp>
 #include <nlhinf/gust/parameters.hpp>
@@ -40,6 +41,11 @@ const NumberRule kCorrelationTime{" > 0", [](double x) { return validate_correla
 const NumberRule kTime{" > 0", [](double x) { return sim::is_positive_time(x); }};
 const NumberRule kTolerance{" > 0", [](double x) { return sim::is_valid_tolerance(x); }};
 const NumberRule kStepCount{" >= 1", [](double x) { return sim::is_valid_step_count(x); }};
+// [plant]: the rules of the plant model's own parameters (core/plant.hpp).
+const NumberRule kScale{" > 0", [](double x) { return is_valid_plant_scale(x); }};
+const NumberRule kLag{" >= 0", [](double x) { return is_valid_lag(x); }};
+const NumberRule kActuatorFrequency{" > 0", [](double x) { return is_valid_actuator_frequency(x); }};
+const NumberRule kActuatorDamping{" > 0", [](double x) { return is_valid_actuator_damping(x); }};
 
 const std::vector<std::string_view> kModes = choice_names<ModeId>();
 const std::vector<std::string_view> kDesigns = choice_names<DesignMethod>();
@@ -62,6 +68,22 @@ std::vector<KeySpec> make_keys() {
     {"vehicle.inertia.xz", K::number, &kInertiaComponent, {}, true, true},
     {"vehicle.inertia.yz", K::number, &kInertiaComponent, {}, true, true},
     {"vehicle.span", K::number, &kSpan, {}, true, true},
+
+    {"plant", K::table, nullptr, {}, false, false},
+    {"plant.mass", K::number, &kMass, {}, true, false},
+    {"plant.mass_scale", K::number, &kScale, {}, true, false},
+    {"plant.inertia", K::table, nullptr, {}, false, false},
+    {"plant.inertia.xx", K::number, &kInertiaComponent, {}, true, false},
+    {"plant.inertia.yy", K::number, &kInertiaComponent, {}, true, false},
+    {"plant.inertia.zz", K::number, &kInertiaComponent, {}, true, false},
+    {"plant.inertia.xy", K::number, &kInertiaComponent, {}, true, false},
+    {"plant.inertia.xz", K::number, &kInertiaComponent, {}, true, false},
+    {"plant.inertia.yz", K::number, &kInertiaComponent, {}, true, false},
+    {"plant.inertia_scale", K::number, &kScale, {}, true, false},
+    {"plant.actuator_time_constant", K::channels, &kLag, {}, true, false},
+    {"plant.actuator_natural_frequency", K::channels, &kActuatorFrequency, {}, true, false},
+    {"plant.actuator_damping", K::channels, &kActuatorDamping, {}, true, false},
+    {"plant.delay", K::number, &kLag, {}, true, false},
 
     {"trim", K::table, nullptr, {}, false, false},
     {"trim.velocity", K::vector3, nullptr, {}, false, false},
@@ -169,6 +191,8 @@ std::string describe_expected(const KeySpec& spec) {
     case ValueKind::number: return "a number" + range_text(spec);
     case ValueKind::string: return spec.choices.empty() ? "a string" : choices_text(spec.choices);
     case ValueKind::vector3: return "an array of 3 numbers" + range_text(spec);
+    case ValueKind::channels:
+      return "a number" + range_text(spec) + " or an array of 6 (fx, fy, fz, l, m, n), each" + range_text(spec);
     case ValueKind::integer_array: return "a non-empty array of integers" + range_text(spec);
     case ValueKind::string_array:
       return spec.choices.empty() ? "a non-empty array of strings"

@@ -21,6 +21,7 @@ enum class ValueKind {
   number,         ///< a finite float or integer (integers are accepted as numbers)
   string,         ///< a string (one of `choices` when that is not empty)
   vector3,        ///< an array of exactly 3 numbers
+  channels,       ///< a number (every channel) or an array of 6 (fx, fy, fz, l, m, n)
   integer_array,  ///< an array of integers
   string_array,   ///< an array of strings (each one of `choices` when not empty)
   scalar_array,   ///< an array of values of the key that `sweep.parameter` names

@@ -1,4 +1,4 @@
-// check, design, run and linearize: load, compute, then write.
+// check, design, run, linearize and margins: load, compute, then write.
 #include <algorithm>
 #include <ostream>
 #include <thread>
@@ -6,8 +6,10 @@
 #include "cli/commands/commands.hpp"
 #include "cli/commands/design.hpp"
 #include "cli/commands/linearize.hpp"
+#include "cli/commands/margins.hpp"
 #include "cli/commands/run.hpp"
 #include "cli/commands/sweep.hpp"
+#include "cli/number_format.hpp"
 #include "cli/output.hpp"
 #include "cli/scenario.hpp"
 
@@ -61,6 +63,24 @@ void run_run(const CommandOptions& options, unsigned jobs, std::ostream& summary
 void run_linearize(const CommandOptions& options) {
   const Scenario scenario = load(options);
   write_table(options, scenario.units, linearize_table(scenario));
+}
+
+void run_margins(const CommandOptions& options, std::ostream& warnings) {
+  const Scenario scenario = load(options);
+  const MarginsResult result = compute_margins(scenario);
+  CsvTable out(result.table.columns());
+  add_standard_metadata(out, options.scenario, options.sets, scenario.units);
+  for (const std::string& line : margins_metadata(scenario, result)) out.add_comment(line);
+  for (const auto& row : result.table.rows()) out.add_row(row);
+  write_output(options.output, out.str());
+  if (result.design) {
+    const std::string warning = design_warning(*result.design);
+    if (!warning.empty()) warnings << "warning: " << warning << '\n';
+  }
+  if (!result.stable)
+    warnings << "warning: the linearized closed loop is not stable (spectral abscissa "
+             << format_number(result.spectral_abscissa) << " 1/s, or the delay exceeds its margin): its margins "
+             << "do not apply\n";
 }
 
 }  // namespace nlhinf::cli

@@ -36,4 +36,8 @@ void run_run(const CommandOptions& options, unsigned jobs, std::ostream& summary
 /// `nlhinf linearize`: A, B1, B2 of Eq. (15) as `matrix,row,col,value`.
 void run_linearize(const CommandOptions& options);
 
+/// `nlhinf margins`: the `margins` CSV (analysis/margins.hpp, docs/cli.md); warnings (an
+/// uncertified design, an unstable loop) go to `warnings`.
+void run_margins(const CommandOptions& options, std::ostream& warnings);
+
 }  // namespace nlhinf::cli

@@ -101,6 +101,7 @@ struct RunResult {
   UnitSystem units = UnitSystem::imperial;
   double duration = 0;
   double output_step = 0;
+  double weight = 0;     ///< m_s g0 of the plant (the true vehicle): load factor = ‖u_σ‖ / weight
   sim::Metrics metrics;  ///< the closed loop (or the open loop of mode open_loop)
   RunStatistics statistics;
   IntegratorChoice integrator;

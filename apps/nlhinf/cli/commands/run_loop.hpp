@@ -363,7 +363,7 @@ Outcome integrate(const Loop& loop, const typename Loop::State& x0, const sim::S
       return;
     }
     const sim::LoopSample<double> s = loop.sample(y);
-    metrics.observe(s.h1, s.h1_bar, s.attitude.norm());
+    metrics.observe(s.h1, s.h1_bar, s.attitude.norm(), s.control.head<3>().norm(), s.control.tail<3>().norm());
     if (pipe != nullptr) {
       pipe->publish(t, s);
       return;
@@ -503,8 +503,11 @@ void run_loop(Context& c, const Loop& loop, MakeNoise make_noise) {
 /// Runs the continuous loop, or (controller.sample_rate) the same loop with the sampled-data
 /// controller of its mode in place of the continuous law.
 template <class Mode, class Gust, class MakeNoise>
-void run_controlled(Context& c, const sim::ClosedLoop<Mode, Gust>& loop, MakeNoise make_noise) {
+void run_controlled(Context& c, const sim::ClosedLoop<Mode, Gust>& model_loop, MakeNoise make_noise) {
   const ControllerSpec& spec = c.scenario.controller;
+  // [plant]: the law flies the true vehicle (its m_s, I_M) instead of its model.
+  const PlantSpec& plant = c.scenario.plant;
+  const sim::ClosedLoop<Mode, Gust> loop = plant.model_error ? model_loop.with_plant(plant.plant.body) : model_loop;
   if constexpr (ModeProperties<Mode>::gains.count() > 0) {
     if (spec.sample_rate) {
       const auto controller = SampledController<Mode>::create(loop.mode(), spec.limits);

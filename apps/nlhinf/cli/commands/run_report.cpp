@@ -162,6 +162,9 @@ std::string run_summary(const RunResult& r) {
   o << "  rms h1 = " << short_number(m.rms_h1) << " " << h1_unit << " (physical), " << short_number(m.rms_h1_bar)
     << " (normalized); peak h1 = " << short_number(m.peak_h1) << " " << h1_unit << " (physical), "
     << short_number(m.peak_h1_bar) << " (normalized)\n";
+  o << "  peak demand: |u_sigma| = " << short_number(m.peak_force) << " " << u.force
+    << " (load factor |u_sigma|/(m_s g) = " << short_number(m.peak_force / r.weight)
+    << "), |u_omega| = " << short_number(m.peak_moment) << " " << u.moment << '\n';
   o << "  L2 gain (normalized, sqrt(int z'z / int d'd), z = [h1; rho_u u]) = " << short_number(m.l2_gain);
   if (r.open_loop) o << "; open loop (u = 0, same gusts) = " << short_number(r.open_loop->l2_gain);
   o << '\n';

@@ -145,8 +145,11 @@ std::string optional_field(const std::optional<double>& x) { return format_optio
 /// A point without numbers: the value, seed and design already in `fields`, then empty metric
 /// fields and the status.
 void fail_point(std::vector<std::string>& fields, const char* status) {
-  fields.resize(sweep_columns().size());  // the swept key's column + every metric but status
+  const auto& columns = sweep_columns();
+  const auto status_column = std::find(columns.begin(), columns.end(), "status") - columns.begin();
+  fields.resize(1 + static_cast<std::size_t>(status_column));  // the swept key's column + the metrics before status
   fields.push_back(status);
+  fields.resize(1 + columns.size());  // the peak demands after it: empty
 }
 
 /// Clears the progress line on destruction (also when the sweep throws).
@@ -188,9 +191,9 @@ class ProgressLine {
 }  // namespace
 
 const std::vector<std::string>& sweep_columns() {
-  static const std::vector<std::string> columns{"seed",         "design",     "c_sigma_bar", "c_omega_bar",
-                                                "rms_h1",       "rms_h1_bar", "rms_h1_open", "l2_gain",
-                                                "l2_gain_open", "max_h1",     "status"};
+  static const std::vector<std::string> columns{
+      "seed",    "design",       "c_sigma_bar", "c_omega_bar", "rms_h1",     "rms_h1_bar",       "rms_h1_open",
+      "l2_gain", "l2_gain_open", "max_h1",      "status",      "peak_force", "peak_load_factor", "peak_moment"};
   return columns;
 }
 
@@ -364,6 +367,9 @@ SweepResult compute_sweep(const std::string& path, const std::vector<Override>& 
           out.fields.push_back(r.open_loop ? number(r.open_loop->l2_gain) : std::string());
           out.fields.push_back(number(r.metrics.peak_h1));
           out.fields.push_back(certified ? "ok" : "uncertified");
+          out.fields.push_back(number(r.metrics.peak_force));
+          out.fields.push_back(number(r.metrics.peak_force / r.weight));
+          out.fields.push_back(number(r.metrics.peak_moment));
         } catch (const ScenarioError&) {
           throw;
         } catch (const Error& e) {
