@@ -129,3 +129,33 @@ TEST_CASE("sweep: a scenario without [sweep] or without simulation.duration is a
     REQUIRE_THAT(std::string(e.what()), Catch::Matchers::Contains("sweep"));
   }
 }
+
+TEST_CASE(
+    "sweep: over plant.mass_scale each point flies another vehicle with the model's gains, and each is the run of that "
+    "plant") {
+  SweepOptions options;
+  options.jobs = 2;
+  const std::vector<Override> over{{"sweep.parameter", "\"plant.mass_scale\""},
+                                   {"sweep.values", "[0.8, 1.0, 1.25]"},
+                                   {"sweep.seeds", "[1]"},
+                                   {"sweep.designs", "[\"bounds\"]"}};
+  const SweepResult r = compute_sweep(kScenario, over, options);
+  REQUIRE(r.table.rows().size() == 3);
+  const auto& rows = r.table.rows();
+  // The gains are the model's: the same design at every point.
+  for (const auto& row : rows) REQUIRE(row[column(r.table, "c_sigma_bar")] == rows[0][column(r.table, "c_sigma_bar")]);
+  // The plant differs: so do the runs, and the load factor is the true vehicle's (same law, so the
+  // peak force barely moves while the weight scales).
+  REQUIRE(rows[0][column(r.table, "l2_gain")] != rows[2][column(r.table, "l2_gain")]);
+  const double lf_light = std::stod(rows[0][column(r.table, "peak_load_factor")]);
+  const double lf_heavy = std::stod(rows[2][column(r.table, "peak_load_factor")]);
+  REQUIRE(lf_light > lf_heavy);
+  // Each row is `run` of the scenario with that plant.
+  std::vector<Override> point = over;
+  point.push_back({"plant.mass_scale", "1.25"});
+  RunRequest request;
+  request.csv = false;
+  const RunResult run = compute_run(load_scenario(kScenario, point), {}, request);
+  REQUIRE(rows[2][column(r.table, "l2_gain")] == format_number(run.metrics.l2_gain));
+  REQUIRE(rows[2][column(r.table, "peak_force")] == format_number(run.metrics.peak_force));
+}

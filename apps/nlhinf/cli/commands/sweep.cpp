@@ -62,9 +62,10 @@ std::string csv_value(const SweepValue& v) {
   return std::get<std::string>(v);
 }
 
-/// Keys that cannot change the gains: a sweep over them needs each design once.
+/// Keys that cannot change the gains: a sweep over them needs each design once. (plant.: the gains
+/// are designed for the model, whatever vehicle flies them.)
 bool design_independent(const std::string& key) {
-  for (const char* prefix : {"gust.", "simulation.", "initial.", "sweep."})
+  for (const char* prefix : {"gust.", "simulation.", "initial.", "sweep.", "plant."})
     if (key.rfind(prefix, 0) == 0) return true;
   return false;
 }

@@ -12,8 +12,8 @@
 ///   sweep.designs is given) validated exactly like the file, then gust.seed = the point's seed.
 ///   Every (value, design) is validated before anything runs (load_sweep_points, which `check`
 ///   runs too): an invalid point is exit 3, reported at the value's position in sweep.values.
-/// - Each design is computed once: per design when the swept key is under gust., simulation. or
-///   initial. (it cannot change the gains), else per (value, design).
+/// - Each design is computed once: per design when the swept key is under gust., simulation.,
+///   initial. or plant. (it cannot change the gains: they are the model's), else per (value, design).
 /// - Each point is `nlhinf run` without the time series: the closed loop and, with a gust and a
 ///   controller, its open-loop twin under the same gusts (*_open columns).
 /// - status: ok | uncertified (simulated, but the gains' certificate is not negative or the
