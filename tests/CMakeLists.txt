@@ -58,3 +58,7 @@ add_test(NAME "README: the embedding example compiles and certifies the F-16 des
 add_test(NAME "docs: every citation, link and pinning test named in the tree exists"
          COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DCTEST_COMMAND=${CMAKE_CTEST_COMMAND} -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_citations.cmake)
+add_test(NAME "docs: the citation checker fails a tree with each kind of broken citation, naming file and line, and passes it mended"
+         COMMAND ${CMAKE_COMMAND} -DCHECKER=${CMAKE_CURRENT_SOURCE_DIR}/docs/check_citations.cmake
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/citations_negative
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_citations_negative.cmake)
