@@ -510,6 +510,24 @@ Location inertia_location(const Reader& r) {
   return best;
 }
 
+/// The components of the inertia table `table` (vehicle.inertia, plant.inertia): the moments are
+/// required (`moment` says what is expected), the products 0 when absent (a vehicle with a plane of
+/// symmetry has xy = yz = 0). Empty when one is missing or refused (reported).
+std::optional<InertiaComponentsd> read_inertia(Reader& r, const std::string& table, const char* moment) {
+  const auto component = [&](const char* leaf, bool required) -> std::optional<double> {
+    const std::string key = table + "." + leaf;
+    if (!r.present(key)) {
+      if (required) r.missing(key, moment);
+      return required ? std::nullopt : std::optional<double>(0.0);
+    }
+    return r.number(key);
+  };
+  const auto xx = component("xx", true), yy = component("yy", true), zz = component("zz", true),
+             xy = component("xy", false), xz = component("xz", false), yz = component("yz", false);
+  if (!all(xx, yy, zz, xy, xz, yz)) return std::nullopt;
+  return InertiaComponentsd{*xx, *yy, *zz, *xy, *xz, *yz};
+}
+
 /// True when the model's m_s and I_M are valid (s.vehicle.body set).
 bool validate_vehicle(Reader& r, Scenario& s) {
   if (!r.present("vehicle")) {
@@ -532,21 +550,11 @@ bool validate_vehicle(Reader& r, Scenario& s) {
     r.missing("vehicle.inertia", "inertia = { xx, yy, zz, xy, xz, yz } (slug*ft^2 or kg*m^2)");
     return false;
   }
-  // Moments are required; products default to 0 (a vehicle with a plane of symmetry has xy = yz = 0).
-  const auto component = [&](const char* key, bool required) -> std::optional<double> {
-    if (!r.present(key)) {
-      if (required) r.missing(key, "a number: a moment of inertia");
-      return required ? std::nullopt : std::optional<double>(0.0);
-    }
-    return r.number(key);
-  };
-  const auto xx = component("vehicle.inertia.xx", true), yy = component("vehicle.inertia.yy", true),
-             zz = component("vehicle.inertia.zz", true), xy = component("vehicle.inertia.xy", false),
-             xz = component("vehicle.inertia.xz", false), yz = component("vehicle.inertia.yz", false);
-  if (!all(mass, xx, yy, zz, xy, xz, yz)) return false;
+  const std::optional<InertiaComponentsd> inertia = read_inertia(r, "vehicle.inertia", "a number: a moment of inertia");
+  if (!all(mass, inertia)) return false;
 
   v.mass = *mass;
-  v.inertia = InertiaComponentsd{*xx, *yy, *zz, *xy, *xz, *yz};
+  v.inertia = *inertia;
   const auto body = MassPropertiesd::create(v.mass, v.inertia);  // ERRATA 9: products with a minus sign
   if (body.ok()) {
     v.body = body.value();
@@ -625,20 +633,11 @@ void validate_plant(Reader& r, Scenario& s, bool vehicle_ok) {
                                  inertia.xy * *k, inertia.xz * *k, inertia.yz * *k};
   }
   bool inertia_ok = true;
-  if (r.present("plant.inertia")) {
-    // A full I_M of the true vehicle: moments required, products 0 unless given (as [vehicle]).
-    const auto component = [&](const char* key, bool required) -> std::optional<double> {
-      if (!r.present(key)) {
-        if (required) r.missing(key, "a number: a moment of inertia of the true vehicle");
-        return required ? std::nullopt : std::optional<double>(0.0);
-      }
-      return r.number(key);
-    };
-    const auto xx = component("plant.inertia.xx", true), yy = component("plant.inertia.yy", true),
-               zz = component("plant.inertia.zz", true), xy = component("plant.inertia.xy", false),
-               xz = component("plant.inertia.xz", false), yz = component("plant.inertia.yz", false);
-    inertia_ok = all(xx, yy, zz, xy, xz, yz);
-    if (inertia_ok) inertia = InertiaComponentsd{*xx, *yy, *zz, *xy, *xz, *yz};
+  if (r.present("plant.inertia")) {  // a full I_M of the true vehicle, read as [vehicle]'s
+    const std::optional<InertiaComponentsd> given =
+        read_inertia(r, "plant.inertia", "a number: a moment of inertia of the true vehicle");
+    inertia_ok = given.has_value();
+    if (inertia_ok) inertia = *given;
   }
   if (inertia_ok && vehicle_ok) {
     const auto body = MassPropertiesd::create(mass, inertia);  // ERRATA 9: products with a minus sign
