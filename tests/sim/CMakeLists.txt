@@ -14,6 +14,11 @@ target_compile_options(sim_tests PRIVATE ${_sim_debug_optimization})
 nlhinf_add_catch_test(sim_sampled_tests SOURCES sampled_loop.test.cpp LIBRARIES nlhinf::sim)
 target_compile_options(sim_sampled_tests PRIVATE ${_sim_debug_optimization})
 
+# The plant with actuators and a delay (sim/plant_loop.hpp): closed forms, and the linear delay
+# margins of analysis/ checked by the nonlinear simulation.
+nlhinf_add_catch_test(sim_plant_tests SOURCES plant_loop.test.cpp LIBRARIES nlhinf::sim)
+target_compile_options(sim_plant_tests PRIVATE ${_sim_debug_optimization})
+
 # The no-heap proof of the real-time part (closed_loop.hpp, gust_models.hpp, rk4_hold.hpp), with
 # the detector of tests/proofs (it replaces operator new, so it is a program of its own).
 nlhinf_add_catch_test(sim_no_heap

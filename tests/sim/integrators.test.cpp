@@ -212,7 +212,7 @@ sim::SimulationReport run_system(const System& s, const sim::SimulationOptions& 
   const auto noise = [] { return typename System::Noise(); };
   const auto sink = [](double, const typename System::State&) {};
   if (o.method == sim::Method::rk4_hold) {
-    sim::FixedStepper<System, sim::Rk4Step<System>> stepper(sim::Rk4Step<System>(s), o.substeps, o.cvode.max_steps);
+    sim::FixedStepper<System, sim::Rk4Step<System>> stepper(s, sim::Rk4Step<System>(s), o.substeps, o.cvode.max_steps);
     return sim::integrate(s, x, sim::schedule_of(s, o), stepper, noise, sink);
   }
   sim::CvodeStepper<System> stepper(s, o.cvode,

@@ -152,7 +152,7 @@ Trajectory<Loop> cvode(const Loop& loop, const typename Loop::State& x0, const s
 template <class Loop>
 Trajectory<Loop> rk4(const Loop& loop, const typename Loop::State& x0, const sim::SimulationOptions& o,
                      std::uint64_t seed = 1) {
-  sim::FixedStepper<Loop, sim::Rk4Step<Loop>> stepper(sim::Rk4Step<Loop>(loop), o.substeps, o.cvode.max_steps);
+  sim::FixedStepper<Loop, sim::Rk4Step<Loop>> stepper(loop, sim::Rk4Step<Loop>(loop), o.substeps, o.cvode.max_steps);
   return integrate_with(loop, x0, o, stepper, seed);
 }
 
@@ -166,7 +166,7 @@ Trajectory<Loop> exponential(const Loop& loop, const typename Loop::State& x0, c
   const auto step =
       sim::ExponentialStep<Loop>::create(loop, hold / o.substeps, o.method == sim::Method::exponential_rk4_gust);
   REQUIRE(step.ok());
-  sim::FixedStepper<Loop, sim::ExponentialStep<Loop>> stepper(step.value(), o.substeps, o.cvode.max_steps);
+  sim::FixedStepper<Loop, sim::ExponentialStep<Loop>> stepper(loop, step.value(), o.substeps, o.cvode.max_steps);
   return integrate_with(loop, x0, o, stepper, seed);
 }
 

@@ -38,6 +38,7 @@
 
 #include "nlhinf/detail/finite.hpp"
 #include "nlhinf/sim/cvode_options.hpp"
+#include "nlhinf/sim/loop_traits.hpp"
 #include "nlhinf/sim/schedule.hpp"
 #include "nlhinf/sim/status.hpp"
 
@@ -345,7 +346,8 @@ class CvodeIntegrator {
 };
 
 /// CVODE as the stepper of the simulation driver (sim/simulate.hpp): one restart per segment (the
-/// new held input), steps to its end, the outputs inside it interpolated.
+/// new held input), steps to its end, the outputs inside it interpolated; a loop that records its
+/// steps (sim/plant_loop.hpp) is handed the state after each.
 template <class Loop>
 class CvodeStepper {
  public:
@@ -353,7 +355,7 @@ class CvodeStepper {
   using Noise = typename Loop::Noise;
 
   CvodeStepper(const Loop& loop, const CvodeOptions& options, CvodeMethod method) noexcept
-      : integrator_(loop, options, method) {}
+      : loop_(&loop), integrator_(loop, options, method) {}
 
   /// Whether CVODE could be set up (status setup_failure otherwise, with a message).
   [[nodiscard]] const StepReport& setup() const noexcept { return integrator_.setup(); }
@@ -369,6 +371,13 @@ class CvodeStepper {
     for (;;) {
       r = integrator_.step(s.end);
       if (!r.ok()) return r;
+      if constexpr (detail::is_plant_loop<Loop>::value) {
+        if (loop_->history() != nullptr) {  // a continuous law with a delay: record the step
+          State y = x;
+          integrator_.state(y);
+          loop_->record_step(y);
+        }
+      }
       const bool at_end = r.flag == CV_TSTOP_RETURN || r.time >= s.end;
       const double reached = at_end ? s.end - tolerance : r.time;
       while (j < s.interior_end && outputs[j] <= reached) {
@@ -398,6 +407,7 @@ class CvodeStepper {
   }
 
  private:
+  const Loop* loop_;
   CvodeIntegrator<Loop> integrator_;
 };
 

@@ -13,6 +13,7 @@
 
 #include "nlhinf/detail/finite.hpp"
 #include "nlhinf/sim/exponential_rk4.hpp"
+#include "nlhinf/sim/loop_traits.hpp"
 #include "nlhinf/sim/rk4_hold.hpp"
 #include "nlhinf/sim/schedule.hpp"
 #include "nlhinf/sim/status.hpp"
@@ -73,15 +74,16 @@ class ExponentialStep {
   std::vector<typename ExponentialRk4<Loop>::Coefficients> extra_;
 };
 
-/// `substeps` steps of `Step` per segment.
+/// `substeps` steps of `Step` per segment; a loop that records its steps (sim/plant_loop.hpp) is
+/// handed the state after each.
 template <class Loop, class Step>
 class FixedStepper {
  public:
   using State = typename Loop::State;
   using Noise = typename Loop::Noise;
 
-  FixedStepper(Step step, int substeps, long max_steps) noexcept
-      : step_(std::move(step)), substeps_(substeps < 1 ? 1 : substeps), budget_(max_steps) {}
+  FixedStepper(const Loop& loop, Step step, int substeps, long max_steps) noexcept
+      : loop_(&loop), step_(std::move(step)), substeps_(substeps < 1 ? 1 : substeps), budget_(max_steps) {}
 
   /// Integrates x over the segment s with the input n held; sink(t, y) for each output strictly
   /// inside it. On failure x holds the last finite state.
@@ -90,7 +92,7 @@ class FixedStepper {
                                    double tolerance, Sink& sink) {
     const double h = (s.end - s.begin) / substeps_;
     if constexpr (Step::has_hold) {
-      if (s.interior_begin == s.interior_end && statistics_.steps + substeps_ <= budget_) {
+      if (s.interior_begin == s.interior_end && statistics_.steps + substeps_ <= budget_ && !records_steps()) {
         const Rk4HoldResult r = step_.hold(x, n, s.end - s.begin, substeps_);
         statistics_.steps += r.steps;
         statistics_.rhs_evaluations += long(step_.rhs_per_step()) * (r.steps + (r.ok() ? 0 : 1));
@@ -115,6 +117,7 @@ class FixedStepper {
       if (!nlhinf::detail::all_finite(next)) return failure(IntegrationStatus::non_finite_state, a);
       x = next;
       ++statistics_.steps;
+      if (records_steps()) record(x);
     }
     return StepReport{IntegrationStatus::ok, s.end, 0, {}};
   }
@@ -132,6 +135,19 @@ class FixedStepper {
     return r;
   }
 
+  /// Whether the loop records its accepted steps (a continuous law with a delay).
+  [[nodiscard]] bool records_steps() const noexcept {
+    if constexpr (detail::is_plant_loop<Loop>::value) {
+      return loop_->history() != nullptr;
+    } else {
+      return false;
+    }
+  }
+  void record(const State& x) const {
+    if constexpr (detail::is_plant_loop<Loop>::value) loop_->record_step(x);
+  }
+
+  const Loop* loop_;
   Step step_;
   int substeps_;
   long budget_;

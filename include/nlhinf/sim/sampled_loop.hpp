@@ -135,6 +135,25 @@ class SampledLoop {
     return c.status;
   }
 
+  /// The sample at this instant when its command reaches the plant later (a transport delay,
+  /// sim/plant_loop.hpp): the controller's command from measurement(x), `previous` the last one
+  /// computed (what a rejected measurement keeps); the counters of x are updated, the held command
+  /// is not (apply() does that when the command arrives).
+  [[nodiscard]] Command<Scalar> sample_command(State& x, const Vector6<Scalar>& previous) const noexcept {
+    Command<Scalar> last;
+    last.force = previous.template head<3>();
+    last.moment = previous.template tail<3>();
+    Command<Scalar> c;  // zero, clean: the twin
+    if (controlled_) c = controller_.compute(measurement(x), last);
+    x(counter_index + 0) += Scalar(1);
+    if (c.status.any_saturated()) x(counter_index + 1) += Scalar(1);
+    if (c.status.rejected()) x(counter_index + 2) += Scalar(1);
+    return c;
+  }
+
+  /// Makes u the held command of x (a delayed command arriving).
+  static void apply(State& x, const Vector6<Scalar>& u) noexcept { x.template segment<6>(command_index) = u; }
+
   /// The held command u at x.
   [[nodiscard]] static Vector6<Scalar> control(const State& x) noexcept { return x.template segment<6>(command_index); }
 
@@ -149,8 +168,14 @@ class SampledLoop {
 
   /// ẋ with the command held: Eq. (14) with the held u + d (ClosedLoop::derivative_with_command).
   [[nodiscard]] State derivative(const State& x, const Noise& n) const noexcept {
+    return derivative_with_command(x, n, control(x));
+  }
+
+  /// ẋ with the force and moment u applied instead of the held command (actuators between the
+  /// two: sim/plant_loop.hpp).
+  [[nodiscard]] State derivative_with_command(const State& x, const Noise& n, const Vector6<Scalar>& u) const noexcept {
     State dx;
-    dx.template head<continuous_size>() = open_.derivative_with_command(continuous_state(x), n, control(x));
+    dx.template head<continuous_size>() = open_.derivative_with_command(continuous_state(x), n, u);
     dx.template tail<9>().setZero();
     return dx;
   }

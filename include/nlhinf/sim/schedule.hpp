@@ -9,7 +9,9 @@
 ///   holds      [kΔt, (k+1)Δt), Δt the hold; the last one ends at the duration T
 ///   samples    t_k = k/f_s (k ≥ 0) of a sampled-data controller: a sample at t = 0 before the
 ///              first output, and one at T when T is a sample instant
-///   segments   the union of both grids (two boundaries within 10⁻⁹ of the shorter interval are
+///   arrivals   t_k + τ_d, where the command of sample k reaches the plant through a transport
+///              delay τ_d > 0 (none without a delay)
+///   segments   the union of these grids (two boundaries within 10⁻⁹ of the shorter interval are
 ///              one); a segment opens a new hold (new noise) or not, and may end on a sample
 ///   outputs    j·output_step up to T (TimeGrid: 0.3, not 0.30000000000000004), then T itself if
 ///              it is not on that grid; an output within 10⁻⁹ of a step of a segment's end is that
@@ -42,6 +44,7 @@ struct Segment {
   double end = 0;
   bool new_noise = false;          ///< a hold starts at `begin`: the next noise sample is drawn
   bool sample_at_end = false;      ///< a controller sample instant at `end` (after the step, before the output)
+  bool arrival_at_end = false;     ///< a delayed command arrives at `end` (after the sample there, if any)
   std::size_t interior_begin = 0;  ///< the outputs inside (begin, end): indices [interior_begin, interior_end)
   std::size_t interior_end = 0;
   bool output_at_end = false;  ///< outputs()[interior_end] is at `end`
@@ -52,10 +55,11 @@ class SegmentSchedule {
  public:
   /// For a run of `duration` (s) with outputs every `output_step`, holds of `hold` (> 0: the noise
   /// hold, or the segment length of a run without noise) and, when `sample_rate` f_s > 0 (Hz),
-  /// controller samples at t_k = k/f_s (one correctly rounded division each).
-  SegmentSchedule(double duration, double output_step, double hold, double sample_rate = 0)
+  /// controller samples at t_k = k/f_s (one correctly rounded division each); when also `delay`
+  /// τ_d > 0 (s), the arrivals t_k + τ_d of their commands.
+  SegmentSchedule(double duration, double output_step, double hold, double sample_rate = 0, double delay = 0)
       : end_(duration), outputs_(output_times(duration, output_step)), holds_(hold),
-        period_(sample_rate > 0 ? 1 / sample_rate : 0), rate_(sample_rate) {
+        period_(sample_rate > 0 ? 1 / sample_rate : 0), rate_(sample_rate), delay_(sample_rate > 0 ? delay : 0) {
     hold_count_ = holds_.count_to(end_);
     if (hold_count_ == 0 || std::abs(holds_.at(hold_count_) - end_) > 1e-9 * hold) ++hold_count_;
     tolerance_ = 1e-9 * std::min({hold, output_step, period_ > 0 ? period_ : hold});
@@ -83,9 +87,15 @@ class SegmentSchedule {
       const double s_end = sample_end(sample_);
       if (s_end < h_end - tolerance_) t_end = s_end;
     }
+    if (delay_ > 0) {
+      const double a_end = arrival(arrival_);
+      if (a_end < t_end - tolerance_) t_end = a_end;
+    }
     s.end = t_end;
     s.sample_at_end = period_ > 0 && std::abs(sample_end(sample_) - t_end) <= tolerance_;
     if (s.sample_at_end) ++sample_;
+    s.arrival_at_end = delay_ > 0 && std::abs(arrival(arrival_) - t_end) <= tolerance_;
+    if (s.arrival_at_end) ++arrival_;
     new_hold_ = std::abs(h_end - t_end) <= tolerance_;
     if (new_hold_) ++hold_;
     s.interior_begin = output_;
@@ -102,18 +112,22 @@ class SegmentSchedule {
     return k + 1 >= hold_count_ ? end_ : holds_.at(k + 1);
   }
   [[nodiscard]] double sample_end(std::int64_t k) const noexcept { return static_cast<double>(k + 1) / rate_; }
+  /// Where the command of sample k (taken at t_k = k/f_s) arrives.
+  [[nodiscard]] double arrival(std::int64_t k) const noexcept { return static_cast<double>(k) / rate_ + delay_; }
 
   double end_;
   std::vector<double> outputs_;
   TimeGrid holds_;
   double period_;
   double rate_;
+  double delay_;
   std::int64_t hold_count_ = 0;
   double tolerance_ = 0;
   // Where next() is.
   double t_ = 0;
   std::int64_t hold_ = 0;
-  std::int64_t sample_ = 0;  // the current sample interval [t_k, t_{k+1})
+  std::int64_t sample_ = 0;   // the current sample interval [t_k, t_{k+1})
+  std::int64_t arrival_ = 0;  // the next command to arrive: sample k's
   std::size_t output_ = 0;
   bool new_hold_ = true;
 };

@@ -37,11 +37,11 @@ template class nlhinf::sim::FixedStepper<Tiny, nlhinf::sim::ExponentialStep<Tiny
   s.interior_end = 1;
   const std::vector<double> outputs{0.005};
   Tiny::State x(1, 1, 0);
-  nlhinf::sim::FixedStepper<Tiny, nlhinf::sim::Rk4Step<Tiny>> rk4(nlhinf::sim::Rk4Step<Tiny>(loop), 4, 100);
+  nlhinf::sim::FixedStepper<Tiny, nlhinf::sim::Rk4Step<Tiny>> rk4(loop, nlhinf::sim::Rk4Step<Tiny>(loop), 4, 100);
   sum += rk4.advance(x, Tiny::Noise(0.5), s, outputs, 1e-12, sink).time + double(rk4.statistics().steps);
   const auto step = nlhinf::sim::ExponentialStep<Tiny>::create(loop, 0.0025, false);
   if (!step.ok()) return 0;
-  nlhinf::sim::FixedStepper<Tiny, nlhinf::sim::ExponentialStep<Tiny>> etd(step.value(), 4, 100);
+  nlhinf::sim::FixedStepper<Tiny, nlhinf::sim::ExponentialStep<Tiny>> etd(loop, step.value(), 4, 100);
   sum += etd.advance(x, Tiny::Noise(0.5), s, outputs, 1e-12, sink).time + double(etd.statistics().rhs_evaluations);
   return sum;
 }

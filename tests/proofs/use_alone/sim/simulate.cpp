@@ -39,7 +39,7 @@ struct Tiny {
   const Tiny loop;
   nlhinf::sim::SimulationOptions o;
   o.method = nlhinf::sim::Method::rk4_hold;
-  nlhinf::sim::FixedStepper<Tiny, nlhinf::sim::Rk4Step<Tiny>> stepper(nlhinf::sim::Rk4Step<Tiny>(loop), 4, 1000);
+  nlhinf::sim::FixedStepper<Tiny, nlhinf::sim::Rk4Step<Tiny>> stepper(loop, nlhinf::sim::Rk4Step<Tiny>(loop), 4, 1000);
   Tiny::State x(1, 1, 0);
   const auto r = nlhinf::sim::integrate(
       loop, x, nlhinf::sim::schedule_of(loop, o), stepper, [] { return Tiny::Noise(0.5); },
