@@ -243,14 +243,60 @@ TEST_CASE("run: a plant equal to the model is today's run bit for bit, model err
   CHECK(heavy.weight == Approx(1.5 * model.weight).epsilon(1e-15));  // the load factor is the true vehicle's
 }
 
-TEST_CASE("run: actuator dynamics and delay are refused by the simulation, naming the key") {
-  const Scenario s = scenario("[plant]\ndelay = 0.01\n");
+namespace {
+
+/// ‖σ(T)‖ of a run of the base scenario (σ(0) = [5, −2, 1], T = 1 s) with `extra` appended.
+double final_sigma(const std::string& extra, const std::vector<Override>& overrides = {}) {
+  RunRequest request;
+  request.open_loop_twin = false;
+  return compute_run(scenario("[initial]\nvelocity_error = [5, -2, 1]\n" + extra, overrides), {}, request)
+      .metrics.final_sigma;
+}
+
+}  // namespace
+
+// Each force channel of the base scenario is σ̇ = −k σ (k = Cσ/m = 5 /s, see kBase), to which the
+// plant adds its actuator or delay: closed forms. BDF at rtol 1e-10: 1e-7 relative is a margin of
+// 1000 on its error.
+TEST_CASE("run: a first-order actuator makes each force channel tau s^2 + s + k (closed form at T)") {
+  const double tau = 0.02, disc = std::sqrt(1 - 4 * tau * kForceGain);
+  const double r1 = (-1 + disc) / (2 * tau), r2 = (-1 - disc) / (2 * tau);
+  const double ratio = (r2 * std::exp(r1) - r1 * std::exp(r2)) / (r2 - r1);  // σ̇(0) = 0: a(0) = 0
+  CHECK(final_sigma("[plant]\nactuator_time_constant = 0.02\n") == Approx(std::sqrt(30.0) * ratio).epsilon(1e-7));
+}
+
+TEST_CASE("run: a delay of the continuous law is the delay equation's series solution at T") {
+  // σ̇(t) = −k σ(t − τ), σ = σ(0) before 0: σ(T)/σ(0) = Σ_{n ≤ ⌊T/τ⌋+1} (−k)^n (T − (n−1)τ)^n / n!.
+  const double tau = 0.05;
+  double ratio = 0, factorial = 1;
+  for (int n = 0; n <= 21; ++n) {
+    if (n > 0) factorial *= n;
+    const double base = 1.0 - (n - 1) * tau;
+    if (base > 0) ratio += std::pow(-kForceGain * base, n) / factorial;
+  }
+  CHECK(final_sigma("[plant]\ndelay = 0.05\n") == Approx(std::sqrt(30.0) * ratio).epsilon(1e-7));
+}
+
+TEST_CASE("run: the sampled controller's command arrives a delay later (recursion at the samples)") {
+  // 100 Hz, τ = 3.5 samples: σ_{n+1} = σ_n − kT (σ_{n−4} + σ_{n−3})/2, σ_j = σ_0 for j < 0.
+  const double period = 0.01;
+  std::vector<double> s(101);
+  s[0] = 1;
+  const auto at = [&](int j) { return j < 0 ? 1.0 : s[static_cast<std::size_t>(j)]; };
+  for (int n = 0; n < 100; ++n)
+    s[static_cast<std::size_t>(n + 1)] = at(n) - kForceGain * period * 0.5 * (at(n - 4) + at(n - 3));
+  CHECK(final_sigma("[plant]\ndelay = 0.035\n", {Override{"controller.sample_rate", "100"}}) ==
+        Approx(std::sqrt(30.0) * s[100]).epsilon(1e-7));
+}
+
+TEST_CASE("run: an exponential integrator with actuators or a delay is refused naming simulation.method") {
+  const Scenario s = scenario("[plant]\ndelay = 0.01\n", {Override{"simulation.method", "\"exponential_rk4\""}});
   try {
     (void)compute_run(s, {});
     FAIL("accepted");
   } catch (const ScenarioError& e) {
     REQUIRE(e.diagnostics().size() == 1);
-    CHECK(e.diagnostics()[0].key == "plant.delay");
-    CHECK(e.diagnostics()[0].message.find("margins") != std::string::npos);
+    CHECK(e.diagnostics()[0].key == "simulation.method");
+    CHECK(e.diagnostics()[0].message.find("rk4_hold, adams or bdf") != std::string::npos);
   }
 }

@@ -8,6 +8,7 @@
 #include <nlhinf/analysis/margins.hpp>
 #include <nlhinf/control/modes.hpp>
 
+#include "cli/commands/run_report.hpp"
 #include "cli/errors.hpp"
 #include "cli/number_format.hpp"
 
@@ -81,15 +82,7 @@ std::vector<std::string> margins_metadata(const Scenario& s, const MarginsResult
   }
   loop += ")";
   lines.push_back(loop);
-  const Plantd& p = s.plant.plant;
-  std::string plant = "plant: ";
-  plant += s.plant.model_error ? "m_s = " + format_number(p.body.mass()) +
-                                     ", ||I_M|| = " + format_number(p.body.inertia_norm()) + " (not the model)"
-                               : "the model";
-  plant +=
-      p.actuators.ideal() ? ", ideal actuators" : ", " + std::to_string(p.actuators.state_count()) + " actuator states";
-  plant += ", delay " + format_number(p.delay) + " s";
-  lines.push_back(plant);
+  lines.push_back("plant: " + describe(s.plant));
   lines.push_back(std::string("closed loop: ") + (r.stable ? "stable" : "NOT stable (the margins do not apply)") +
                   ", spectral abscissa of A + BK (delay-free) " + format_number(r.spectral_abscissa) + " 1/s");
   return lines;

@@ -44,15 +44,11 @@ RunResult compute_run(const Scenario& s, const std::vector<std::string>& overrid
     throw ScenarioError({Diagnostic{s.where("simulation"), "simulation.duration",
                                     "required key is missing (expected a number > 0: the simulated time in s, "
                                     "which `run` needs)"}});
-  if (s.plant.dynamic()) {
-    const char* key = s.plant.plant.delay > 0                               ? "plant.delay"
-                      : s.plant.plant.actuators.natural_frequency.isZero(0) ? "plant.actuator_time_constant"
-                                                                            : "plant.actuator_natural_frequency";
-    throw ScenarioError({Diagnostic{s.where(key), key,
-                                    "the simulation does not model actuator dynamics or a delay yet: `nlhinf "
-                                    "margins` analyses them; run and sweep simulate plant.mass, plant.inertia and "
-                                    "their scales"}});
-  }
+  if (s.plant.dynamic() && s.simulation.method && sim::is_exponential(*s.simulation.method))
+    throw ScenarioError({Diagnostic{s.where("simulation.method"), "simulation.method",
+                                    std::string(sim::name_of(*s.simulation.method)) +
+                                        " linearizes the loop without actuators or a delay and cannot integrate "
+                                        "[plant]'s: use rk4_hold, adams or bdf"}});
   RunResult result;
   result.units = s.units;
   result.weight = s.plant.plant.body.mass() * standard_gravity(s.units);

@@ -28,6 +28,7 @@
 #include <nlhinf/sim/closed_loop.hpp>
 #include <nlhinf/sim/gust_models.hpp>
 #include <nlhinf/sim/metrics.hpp>
+#include <nlhinf/sim/plant_loop.hpp>
 #include <nlhinf/sim/sampled_loop.hpp>
 #include <nlhinf/sim/simulate.hpp>
 
@@ -126,6 +127,9 @@ IntegratorChoice choose_integrator(const RunSettings& settings, const Loop& loop
     } else if (c.sample_rate > 0) {
       c.method = sim::Method::rk4_hold;
       c.reason = IntegratorReason::sampled;
+    } else if (sim::detail::is_plant_loop<Loop>::value) {
+      c.method = sim::Method::rk4_hold;
+      c.reason = IntegratorReason::plant;
     } else if (!at_trim) {
       c.method = sim::Method::rk4_hold;
       c.reason = IntegratorReason::away_from_trim;
@@ -411,7 +415,10 @@ void run_loop(Context& c, const Loop& loop, MakeNoise make_noise) {
   RunResult& result = c.result;
   const typename Loop::State x0 = loop.initial_state(c.initial);
   result.integrator = choose_integrator(c.settings, loop, x0, false);
-  const sim::SimulationOptions options = options_with(c.settings, result.integrator);
+  // A continuous law with a delay steps at most τ_d at a time (sim::effective_options): say so.
+  const sim::SimulationOptions options = sim::effective_options(loop, options_with(c.settings, result.integrator));
+  result.integrator.substeps = options.substeps;
+  result.integrator.cvode.max_step = options.cvode.max_step;
   const RowFormat format{loop.trim(), Properties::has_lyapunov, Loop::GustType::has_gust_velocities};
 
   const std::vector<double> times = sim::output_times(options.duration, options.output_step);
@@ -500,6 +507,17 @@ void run_loop(Context& c, const Loop& loop, MakeNoise make_noise) {
   }
 }
 
+/// Runs `loop`, or ([plant] with actuators or a delay) the loop flying them (sim::PlantLoop).
+template <class Loop, class MakeNoise>
+void run_plant(Context& c, const Loop& loop, MakeNoise make_noise) {
+  const PlantSpec& plant = c.scenario.plant;
+  if (plant.dynamic()) {
+    run_loop(c, sim::PlantLoop<Loop>(loop, plant.plant.actuators, plant.plant.delay), make_noise);
+    return;
+  }
+  run_loop(c, loop, make_noise);
+}
+
 /// Runs the continuous loop, or (controller.sample_rate) the same loop with the sampled-data
 /// controller of its mode in place of the continuous law.
 template <class Mode, class Gust, class MakeNoise>
@@ -515,12 +533,12 @@ void run_controlled(Context& c, const sim::ClosedLoop<Mode, Gust>& model_loop, M
         throw Error(ExitCode::failure, std::string("internal error: the sampled controller refused the limits: ") +
                                            describe(controller.status()));
       c.result.controller = ControllerSettings{true, *spec.sample_rate, spec.limits};
-      run_loop(c, sim::SampledLoop<Mode, Gust>(loop, controller.value(), *spec.sample_rate), make_noise);
+      run_plant(c, sim::SampledLoop<Mode, Gust>(loop, controller.value(), *spec.sample_rate), make_noise);
       return;
     }
   }
   c.result.controller = ControllerSettings{};
-  run_loop(c, loop, make_noise);
+  run_plant(c, loop, make_noise);
 }
 
 /// The noise maker of a gust model: a fresh source of (seed, run 0) each call.

@@ -77,6 +77,7 @@ std::string describe(const IntegratorChoice& c) {
     case IntegratorReason::away_from_trim: text += "; the default with a gust away from the trim"; break;
     case IntegratorReason::sampled: text += "; the default with a gust and a sampled-data controller"; break;
     case IntegratorReason::twin: text += "; the default of the open-loop twin"; break;
+    case IntegratorReason::plant: text += "; the default with a gust and actuators or a delay ([plant])"; break;
     case IntegratorReason::non_stiff:
     case IntegratorReason::stiff:
       text +=
@@ -105,6 +106,31 @@ std::string describe(const DisturbanceSettings& d, UnitSystem units) {
   return "?";
 }
 
+std::string describe(const PlantSpec& spec) {
+  const Plantd& p = spec.plant;
+  std::string text = spec.model_error ? "m_s = " + format_number(p.body.mass()) +
+                                            ", ||I_M|| = " + format_number(p.body.inertia_norm()) + " (not the model)"
+                                      : "the model";
+  if (p.actuators.ideal()) {
+    text += ", ideal actuators";
+  } else {
+    static const char* const channels[6] = {"fx", "fy", "fz", "l", "m", "n"};
+    text += ", actuators";
+    for (int j = 0; j < 6; ++j) {
+      text += std::string(j == 0 ? " " : "; ") + channels[j] + ": ";
+      switch (p.actuators.order(j)) {
+        case ActuatorOrder::ideal: text += "ideal"; break;
+        case ActuatorOrder::first: text += "tau = " + format_number(p.actuators.time_constant(j)) + " s"; break;
+        case ActuatorOrder::second:
+          text += "wn = " + format_number(p.actuators.natural_frequency(j)) +
+                  " rad/s, zeta = " + format_number(p.actuators.damping(j));
+          break;
+      }
+    }
+  }
+  return text + ", delay " + format_number(p.delay) + " s";
+}
+
 std::string describe(const ControllerSettings& c, UnitSystem units) {
   if (!c.sampled) return "continuous law";
   const UnitSymbols u = symbols(units);
@@ -130,6 +156,7 @@ std::vector<std::string> run_metadata(const Scenario& s, const std::vector<std::
   lines.push_back("duration: " + format_number(r.duration) + " s, output_step: " + format_number(r.output_step) +
                   " s, units: " + symbols(s.units).system);
   if (r.controller.sampled) lines.push_back("controller: " + describe(r.controller, s.units));
+  if (s.plant.model_error || s.plant.dynamic()) lines.push_back("plant: " + describe(s.plant));
   return lines;
 }
 
