@@ -3,6 +3,7 @@
 // failures reported per row.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -115,7 +116,8 @@ TEST_CASE("sweep: a point whose integration fails is a row with status integrato
     REQUIRE(row[column(r.table, "status")] == "integrator_failure");
     REQUIRE(row[column(r.table, "rms_h1")].empty());
     REQUIRE(row[column(r.table, "peak_force")].empty());
-    REQUIRE(row.back().empty());  // peak_moment, the last column
+    REQUIRE(row[column(r.table, "peak_moment")].empty());
+    REQUIRE(row.back() == "0");  // bounded, the last column: the integration did not reach T
   }
 }
 
@@ -158,4 +160,118 @@ TEST_CASE(
   const RunResult run = compute_run(load_scenario(kScenario, point), {}, request);
   REQUIRE(rows[2][column(r.table, "l2_gain")] == format_number(run.metrics.l2_gain));
   REQUIRE(rows[2][column(r.table, "peak_force")] == format_number(run.metrics.peak_force));
+}
+
+namespace {
+
+const std::string kMonteCarlo = std::string(NLHINF_SWEEP_TEST_DIR) + "/data/f16_monte_carlo.toml";
+
+/// The Monte Carlo sweep of f16_monte_carlo.toml with `samples` samples and that random_seed.
+std::vector<Override> monte_carlo(int samples, const std::string& random_seed = "7") {
+  return {{"sweep.samples", std::to_string(samples)}, {"sweep.random_seed", random_seed}};
+}
+
+}  // namespace
+
+TEST_CASE("sweep: Monte Carlo draws each key from its distribution, one row per sample, each the run of its draws") {
+  SweepOptions options;
+  options.jobs = 2;
+  const SweepResult r = compute_sweep(kMonteCarlo, monte_carlo(48), options);
+  REQUIRE(r.points == 48);
+  // Columns: the drawn keys (sorted), the sample, then the usual ones.
+  REQUIRE(r.table.columns()[0] == "plant.inertia_scale");
+  REQUIRE(r.table.columns()[1] == "plant.mass_scale");
+  REQUIRE(r.table.columns()[2] == "sample");
+  REQUIRE(r.table.columns()[3] == "seed");
+  REQUIRE(r.table.columns().back() == "bounded");
+  double sum_i = 0, sum_m = 0, sum_m2 = 0;
+  for (std::size_t i = 0; i < r.table.rows().size(); ++i) {
+    const auto& row = r.table.rows()[i];
+    REQUIRE(row[2] == std::to_string(i + 1));
+    REQUIRE(row[column(r.table, "status")] == "ok");
+    REQUIRE(row.back() == "1");
+    const double inertia = std::stod(row[0]), mass = std::stod(row[1]);
+    REQUIRE(inertia > 0.9);
+    REQUIRE(inertia <= 1.1);
+    sum_i += inertia;
+    sum_m += mass;
+    sum_m2 += mass * mass;
+  }
+  // 48 draws: the sample mean within 4 standard errors (normal: 0.1/sqrt(48) = 0.0144; uniform:
+  // 0.2/sqrt(12 * 48) = 0.0083), the sample sd of the normal within 35 % of 0.1 (chi-square, 4 sigma).
+  const double n = 48, mean_m = sum_m / n;
+  CHECK(std::abs(mean_m - 1.0) < 4 * 0.1 / std::sqrt(n));
+  CHECK(std::abs(sum_i / n - 1.0) < 4 * 0.2 / std::sqrt(12 * n));
+  const double sd_m = std::sqrt((sum_m2 - n * mean_m * mean_m) / (n - 1));
+  CHECK(std::abs(sd_m - 0.1) < 0.035);
+  // Row 5 is the run of its drawn plant.
+  const auto& row = r.table.rows()[4];
+  std::vector<Override> point = monte_carlo(48);
+  point.push_back({"plant.inertia_scale", row[0]});
+  point.push_back({"plant.mass_scale", row[1]});
+  RunRequest request;
+  request.csv = false;
+  const RunResult run = compute_run(load_scenario(kMonteCarlo, point), {}, request);
+  REQUIRE(row[column(r.table, "l2_gain")] == format_number(run.metrics.l2_gain));
+  REQUIRE(row[column(r.table, "peak_force")] == format_number(run.metrics.peak_force));
+}
+
+TEST_CASE("sweep: Monte Carlo draws do not depend on --jobs, --shard or gust.seed, and follow random_seed") {
+  SweepOptions one;
+  one.jobs = 1;
+  const SweepResult whole = compute_sweep(kMonteCarlo, monte_carlo(6), one);
+  SweepOptions first, second;
+  first.jobs = 2;
+  first.shard = {1, 2};
+  second.jobs = 2;
+  second.shard = {2, 2};
+  const SweepResult a = compute_sweep(kMonteCarlo, monte_carlo(6), first);
+  const SweepResult b = compute_sweep(kMonteCarlo, monte_carlo(6), second);
+  std::vector<std::vector<std::string>> joined = a.table.rows();
+  joined.insert(joined.end(), b.table.rows().begin(), b.table.rows().end());
+  REQUIRE(joined == whole.table.rows());
+  // Another gust seed: other gusts, the same draws.
+  std::vector<Override> other_gusts = monte_carlo(6);
+  other_gusts.push_back({"sweep.seeds", "[5]"});
+  const SweepResult c = compute_sweep(kMonteCarlo, other_gusts, one);
+  for (std::size_t i = 0; i < 6; ++i) {
+    REQUIRE(c.table.rows()[i][0] == whole.table.rows()[i][0]);
+    REQUIRE(c.table.rows()[i][1] == whole.table.rows()[i][1]);
+  }
+  // Another random_seed: other draws.
+  const SweepResult d = compute_sweep(kMonteCarlo, monte_carlo(6, "8"), one);
+  REQUIRE(d.table.rows()[0][1] != whole.table.rows()[0][1]);
+}
+
+TEST_CASE("sweep: Monte Carlo keys and distributions are validated, naming the key") {
+  const auto problems = [](const std::vector<Override>& o) {
+    try {
+      (void)compute_sweep(o.empty() ? kScenario : kMonteCarlo, o, SweepOptions{});
+    } catch (const ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  auto o = monte_carlo(4);
+  o.push_back({"sweep.random", "{ \"plant.mass_scale\" = { normal = [1.0, -0.1] } }"});
+  CHECK_THAT(problems(o), Catch::Matchers::Contains("sweep.random.\"plant.mass_scale\".normal") &&
+                              Catch::Matchers::Contains("standard deviation >= 0"));
+  o.back() = {"sweep.random", "{ \"vehicle.mass\" = { normal = [1.0, 0.1] } }"};
+  CHECK_THAT(problems(o), Catch::Matchers::Contains("must not change the design"));
+  o.back() = {"sweep.random", "{ \"plant.mass_scal\" = { normal = [1.0, 0.1] } }"};
+  CHECK_THAT(problems(o), Catch::Matchers::Contains("unknown key"));
+  o.back() = {"sweep.random", "{ \"plant.mass_scale\" = { gauss = [1.0, 0.1] } }"};
+  CHECK_THAT(problems(o), Catch::Matchers::Contains("expected { normal = [mean, sd] } or { uniform = [low, high] }"));
+  o.back() = {"sweep.random", "{ \"plant.mass_scale\" = { uniform = [1.1, 0.9] } }"};
+  CHECK_THAT(problems(o), Catch::Matchers::Contains("low <= high"));
+  // A draw the key refuses (a negative mass scale) names the sample.
+  o.back() = {"sweep.random", "{ \"plant.mass_scale\" = { normal = [0.0, 1.0] } }"};
+  CHECK_THAT(problems(o), Catch::Matchers::Contains("plant.mass_scale") && Catch::Matchers::Contains("sample "));
+  // samples without random.
+  try {
+    (void)compute_sweep(kScenario, {{"sweep.samples", "4"}}, SweepOptions{});
+    FAIL("accepted");
+  } catch (const ScenarioError& e) {
+    CHECK_THAT(std::string(e.what()), Catch::Matchers::Contains("needs sweep.random"));
+  }
 }

@@ -931,13 +931,122 @@ void validate_simulation(Reader& r, Scenario& s) {
     check_grid("gust.sample_time", s.gust.sample_time.has_value(), o.hold, "noise holds");
 }
 
+/// Reads sweep.random: each key a sweepable number key that cannot change the design, each value
+/// { normal = [mean, sd >= 0] } or { uniform = [low, high >= low] }. False when refused (reported).
+bool read_random(Reader& r, SweepSpec& sweep) {
+  const toml::node* n = r.node("sweep.random");
+  if (n == nullptr) return false;
+  const toml::table* table = n->as_table();
+  if (table == nullptr || table->empty()) {
+    r.problem("sweep.random", mismatch(*find_key("sweep.random"), *n));
+    return false;
+  }
+  bool ok = true;
+  for (auto&& [name, value] : *table) {
+    const std::string key(name.str());
+    const std::string path = "sweep.random.\"" + key + "\"";
+    Location at = location_of(name.source());
+    if (at.line == 0) at = r.where("sweep.random");
+    const auto refuse = [&](const std::string& where, std::string message) {
+      r.problem_at(at, where, std::move(message));
+      ok = false;
+    };
+    const KeySpec* spec = find_key(key);
+    if (spec == nullptr) {
+      refuse(path, "unknown key \"" + clipped(key) + "\" (" + unknown_key_hint(key, true, true) + ")");
+      continue;
+    }
+    if (!spec->sweepable || (spec->kind != ValueKind::number && spec->kind != ValueKind::channels)) {
+      refuse(path, "expected the path of a number key that can be swept (got \"" + key + "\", which is " +
+                       describe_expected(*spec) + ")");
+      continue;
+    }
+    if (key.rfind("plant.", 0) != 0 && key.rfind("gust.", 0) != 0 && key.rfind("initial.", 0) != 0) {
+      refuse(path,
+             "expected a plant., gust. or initial. key (a random draw must not change the design, which is "
+             "computed once for every sample)");
+      continue;
+    }
+    const toml::table* d = value.as_table();
+    const char* const expected = "expected { normal = [mean, sd] } or { uniform = [low, high] }";
+    if (d == nullptr || d->size() != 1 || (d->get("normal") == nullptr && d->get("uniform") == nullptr)) {
+      refuse(path, std::string(expected) + " (got " + describe_node(value) + ")");
+      continue;
+    }
+    const bool normal = d->get("normal") != nullptr;
+    const std::string dist_path = path + (normal ? ".normal" : ".uniform");
+    const toml::array* pair = d->get(normal ? "normal" : "uniform")->as_array();
+    double p[2] = {0, 0};
+    bool numbers = pair != nullptr && pair->size() == 2;
+    for (std::size_t i = 0; numbers && i < 2; ++i) {
+      const toml::node& e = *pair->get(i);
+      numbers = e.is_number();
+      if (numbers) p[i] = e.is_integer() ? static_cast<double>(e.as_integer()->get()) : e.as_floating_point()->get();
+      numbers = numbers && std::isfinite(p[i]);
+    }
+    if (!numbers) {
+      refuse(dist_path, std::string("expected an array of 2 finite numbers: ") +
+                            (normal ? "[mean, standard deviation]" : "[low, high]"));
+      continue;
+    }
+    if (normal && p[1] < 0) {
+      refuse(dist_path, "expected a standard deviation >= 0 (got " + format_number(p[1]) + ")");
+      continue;
+    }
+    if (!normal && p[1] < p[0]) {
+      refuse(dist_path, "expected low <= high (got [" + format_number(p[0]) + ", " + format_number(p[1]) + "])");
+      continue;
+    }
+    RandomKey k;
+    k.key = key;
+    k.distribution = normal ? RandomKey::Distribution::normal : RandomKey::Distribution::uniform;
+    k.a = p[0];
+    k.b = p[1];
+    k.where = at;
+    sweep.random.push_back(std::move(k));
+  }
+  std::sort(sweep.random.begin(), sweep.random.end(),
+            [](const RandomKey& x, const RandomKey& y) { return x.key < y.key; });
+  return ok;
+}
+
 void validate_sweep(Reader& r, Scenario& s) {
   if (!r.present("sweep")) return;
   SweepSpec sweep;
   bool ok = true;
 
+  // A Monte Carlo sweep: sweep.random and sweep.samples (the grid of parameter/values optional).
+  const bool random = r.present("sweep.random");
+  if (random) {
+    ok = read_random(r, sweep) && ok;
+    if (!r.present("sweep.samples")) {
+      r.missing("sweep.samples", "an integer >= 1: the number of samples drawn from sweep.random");
+      ok = false;
+    } else if (const auto n = r.integer("sweep.samples")) {
+      sweep.samples = *n;
+    } else {
+      ok = false;
+    }
+    if (r.present("sweep.random_seed")) {
+      if (const auto seed = r.integer("sweep.random_seed")) {
+        sweep.random_seed = static_cast<std::uint64_t>(*seed);
+      } else {
+        ok = false;
+      }
+    }
+  } else {
+    for (const char* key : {"sweep.samples", "sweep.random_seed"})
+      if (r.present(key)) {
+        r.problem(key, "needs sweep.random (the distributions to draw from)");
+        ok = false;
+      }
+  }
+  const bool grid = !random || r.present("sweep.parameter") || r.present("sweep.values");
+
   const KeySpec* swept = nullptr;
-  if (!r.present("sweep.parameter")) {
+  if (!grid) {
+    // no grid: every point is one sample
+  } else if (!r.present("sweep.parameter")) {
     r.missing("sweep.parameter", "the path of the scalar key to sweep, e.g. \"gust.scale_length\"");
     ok = false;
   } else if (const auto p = r.string("sweep.parameter")) {
@@ -959,7 +1068,9 @@ void validate_sweep(Reader& r, Scenario& s) {
 
   const toml::node* values = r.node("sweep.values");
   const toml::array* value_array = values != nullptr ? values->as_array() : nullptr;
-  if (!r.present("sweep.values")) {
+  if (!grid) {
+    // no grid
+  } else if (!r.present("sweep.values")) {
     r.missing("sweep.values", "a non-empty array of values for the key sweep.parameter names");
     ok = false;
   } else if (values != nullptr && (value_array == nullptr || value_array->empty())) {
@@ -1014,6 +1125,12 @@ void validate_sweep(Reader& r, Scenario& s) {
       return {};
     }) && ok;
   }
+  for (const RandomKey& k : sweep.random)
+    if (k.key == sweep.parameter) {
+      r.problem_at(k.where, "sweep.random.\"" + k.key + "\"",
+                   "is also sweep.parameter (a key is swept over its values or drawn, not both)");
+      ok = false;
+    }
   if (ok) s.sweep = std::move(sweep);
 }
 

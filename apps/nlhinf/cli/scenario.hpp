@@ -61,7 +61,7 @@ struct PlantSpec {
   bool model_error = false;  ///< the plant's m_s or I_M differs from the model's
   nlhinf::Plantd plant;      ///< validated: body, actuators, delay
 
-  /// Whether the plant has actuator dynamics or a delay (what only `margins` analyses so far).
+  /// Whether the plant has actuator dynamics or a delay (the loop is then a sim::PlantLoop).
   [[nodiscard]] bool dynamic() const noexcept { return !plant.actuators.ideal() || plant.delay > 0; }
 };
 
@@ -124,13 +124,26 @@ struct SimulationSpec {
 /// One entry of sweep.values: a number, an integer or a string, as the swept key takes.
 using SweepValue = std::variant<double, std::int64_t, std::string>;
 
+/// One key of sweep.random and the distribution its samples are drawn from.
+struct RandomKey {
+  enum class Distribution { normal, uniform };
+  std::string key;  ///< a sweepable number key that cannot change the design (plant., gust., initial.)
+  Distribution distribution = Distribution::normal;
+  double a = 0;  ///< normal: the mean; uniform: the low end
+  double b = 0;  ///< normal: the standard deviation (>= 0); uniform: the high end (>= low)
+  Location where;
+};
+
 /// [sweep].
 struct SweepSpec {
-  std::string parameter;
+  std::string parameter;  ///< empty: no grid (a Monte Carlo sweep alone)
   std::vector<SweepValue> values;
   std::vector<Location> value_locations;  ///< where each value is written
   std::vector<std::int64_t> seeds;
   std::vector<DesignMethod> designs;
+  std::vector<RandomKey> random;  ///< sweep.random, sorted by key
+  std::int64_t samples = 0;       ///< sweep.samples (>= 1 with random)
+  std::uint64_t random_seed = 1;  ///< sweep.random_seed: the draws' own seed (not the gust's)
 };
 
 /// A validated scenario.

@@ -141,6 +141,9 @@ std::vector<KeySpec> make_keys() {
     {"sweep.values", K::scalar_array, nullptr, {}, false, false},
     {"sweep.seeds", K::integer_array, &kSeed, {}, false, false},
     {"sweep.designs", K::string_array, nullptr, kDesigns, false, false},
+    {"sweep.random", K::distributions, nullptr, {}, false, false},
+    {"sweep.samples", K::integer, &kStepCount, {}, false, false},
+    {"sweep.random_seed", K::integer, &kSeed, {}, false, false},
   };
   // clang-format on
 }
@@ -198,6 +201,8 @@ std::string describe_expected(const KeySpec& spec) {
       return spec.choices.empty() ? "a non-empty array of strings"
                                   : "a non-empty array of strings, each " + choices_text(spec.choices);
     case ValueKind::scalar_array: return "a non-empty array of values of the key sweep.parameter names";
+    case ValueKind::distributions:
+      return "a non-empty table of key paths, each { normal = [mean, sd] } or { uniform = [low, high] }";
   }
   return "a value";
 }

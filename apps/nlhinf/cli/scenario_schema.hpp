@@ -25,6 +25,7 @@ enum class ValueKind {
   integer_array,  ///< an array of integers
   string_array,   ///< an array of strings (each one of `choices` when not empty)
   scalar_array,   ///< an array of values of the key that `sweep.parameter` names
+  distributions,  ///< a table from key paths to { normal = [mean, sd] } or { uniform = [low, high] } (sweep.random)
 };
 
 /// A rule a single number must obey: the function that decides it (from the library that owns the

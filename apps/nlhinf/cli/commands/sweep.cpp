@@ -19,6 +19,8 @@
 
 #include <unistd.h>
 
+#include <nlhinf/gust/philox.hpp>
+
 #include "cli/commands/design.hpp"
 #include "cli/commands/run.hpp"
 #include "cli/number_format.hpp"
@@ -60,6 +62,38 @@ std::string csv_value(const SweepValue& v) {
   if (const double* x = std::get_if<double>(&v)) return format_number(*x);
   if (const std::int64_t* i = std::get_if<std::int64_t>(&v)) return format_number(*i);
   return std::get<std::string>(v);
+}
+
+/// The Philox run of the Monte Carlo draws: their counters never meet the gust streams' (run 0),
+/// and their key is sweep.random_seed, not gust.seed.
+constexpr std::uint32_t kMonteCarloRun = 0x4D43;  // "MC"
+
+/// The draw's channel: a hash (FNV-1a, 32 bits) of the key's path, so that a key's draws do not
+/// depend on which other keys are drawn.
+std::uint32_t random_channel(const std::string& key) {
+  std::uint32_t h = 2166136261u;
+  for (const char c : key) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 16777619u;
+  }
+  return h;
+}
+
+/// Sample `sample` (0-based) of `k` under `seed`: mean + sd·N (N from the sample's Box–Muller
+/// block, gust/philox.hpp) or low + (high − low)·U, U ∈ (0, 1] (53 bits). A pure function of
+/// (seed, key, sample): the same on every thread count, shard and compiler.
+double draw(const RandomKey& k, std::uint64_t seed, std::size_t sample) {
+  const std::uint32_t channel = random_channel(k.key);
+  if (k.distribution == RandomKey::Distribution::normal) {
+    NormalStream stream(seed, kMonteCarloRun, channel);
+    stream.discard(2 * static_cast<std::uint64_t>(sample));
+    return k.a + k.b * stream.next();
+  }
+  const std::uint64_t i = sample;
+  const Philox4x32::Counter w =
+      Philox4x32::generate({std::uint32_t(i), std::uint32_t(i >> 32), channel, kMonteCarloRun},
+                           {std::uint32_t(seed), std::uint32_t(seed >> 32)});
+  return k.a + (k.b - k.a) * NormalStream::uniform(w[0], w[1]);
 }
 
 /// Keys that cannot change the gains: a sweep over them needs each design once. (plant.: the gains
@@ -123,9 +157,23 @@ void parallel_for(std::size_t count, unsigned jobs, Fn&& fn, Tick&& tick) {
 }
 
 struct Point {
-  std::size_t value = 0;  ///< index into sweep.values
+  std::size_t value = 0;   ///< index into sweep.values (0 without a grid)
+  std::size_t sample = 0;  ///< Monte Carlo sample (0 without sweep.random)
   std::int64_t seed = 1;
   std::size_t design = 0;  ///< index into the designs
+};
+
+/// The sweep's shape: V values (1 without a grid) × R samples (1 without sweep.random) × S seeds ×
+/// D designs, design fastest.
+struct Shape {
+  std::size_t values = 1, samples = 1, designs = 1;
+  explicit Shape(const SweepSpec& spec, std::size_t design_count)
+      : values(spec.parameter.empty() ? 1 : spec.values.size()),
+        samples(spec.random.empty() ? 1 : static_cast<std::size_t>(spec.samples)), designs(design_count) {}
+  /// Index of the (value, sample, design) scenario.
+  [[nodiscard]] std::size_t scenario(std::size_t v, std::size_t r, std::size_t d) const {
+    return (v * samples + r) * designs + d;
+  }
 };
 
 /// One design's outcome.
@@ -143,14 +191,16 @@ struct PointOutcome {
 
 std::string optional_field(const std::optional<double>& x) { return format_optional(x); }
 
-/// A point without numbers: the value, seed and design already in `fields`, then empty metric
-/// fields and the status.
-void fail_point(std::vector<std::string>& fields, const char* status) {
+/// A point without numbers: the `keys` leading fields (swept value, drawn values, sample), seed
+/// and design already in `fields`, then empty metric fields, the status, empty peak demands and
+/// `bounded` (0 when the integration failed, empty without gains).
+void fail_point(std::vector<std::string>& fields, std::size_t keys, const char* status, const char* bounded) {
   const auto& columns = sweep_columns();
   const auto status_column = std::find(columns.begin(), columns.end(), "status") - columns.begin();
-  fields.resize(1 + static_cast<std::size_t>(status_column));  // the swept key's column + the metrics before status
+  fields.resize(keys + static_cast<std::size_t>(status_column));  // the metrics before status: empty
   fields.push_back(status);
-  fields.resize(1 + columns.size());  // the peak demands after it: empty
+  fields.resize(keys + columns.size() - 1);  // the peak demands after it: empty
+  fields.push_back(bounded);
 }
 
 /// Clears the progress line on destruction (also when the sweep throws).
@@ -193,8 +243,9 @@ class ProgressLine {
 
 const std::vector<std::string>& sweep_columns() {
   static const std::vector<std::string> columns{
-      "seed",    "design",       "c_sigma_bar", "c_omega_bar", "rms_h1",     "rms_h1_bar",       "rms_h1_open",
-      "l2_gain", "l2_gain_open", "max_h1",      "status",      "peak_force", "peak_load_factor", "peak_moment"};
+      "seed",       "design",      "c_sigma_bar",      "c_omega_bar",  "rms_h1",
+      "rms_h1_bar", "rms_h1_open", "l2_gain",          "l2_gain_open", "max_h1",
+      "status",     "peak_force",  "peak_load_factor", "peak_moment",  "bounded"};
   return columns;
 }
 
@@ -220,35 +271,54 @@ PointRange shard_range(std::size_t points, const Shard& shard) noexcept {
   return {bound(shard.index - 1), bound(shard.index)};
 }
 
+/// The value of sweep.random's key k at sample r, as its CSV field and its --set text.
+std::string drawn_text(const SweepSpec& spec, std::size_t k, std::size_t r) {
+  return toml_value(SweepValue(draw(spec.random[k], spec.random_seed, r)));
+}
+
 std::vector<Scenario> load_sweep_points(const std::string& path, const std::vector<Override>& overrides,
                                         const Scenario& base) {
   const SweepSpec& spec = *base.sweep;
   const bool designs_given = !spec.designs.empty();
   const std::vector<DesignMethod> designs =
       designs_given ? spec.designs : std::vector<DesignMethod>{base.controller.design};
+  const Shape shape(spec, designs.size());
   std::vector<Scenario> scenarios;
-  scenarios.reserve(spec.values.size() * designs.size());
+  scenarios.reserve(shape.values * shape.samples * shape.designs);
   std::vector<Diagnostic> problems;
   const auto seen = [&](const Diagnostic& d) {
     for (const Diagnostic& p : problems)
       if (p.str() == d.str()) return true;
     return false;
   };
-  for (std::size_t v = 0; v < spec.values.size(); ++v) {
-    for (std::size_t d = 0; d < designs.size(); ++d) {
-      std::vector<Override> point = overrides;
-      const Location at = v < spec.value_locations.size() ? spec.value_locations[v] : base.where("sweep.values");
-      point.push_back({spec.parameter, toml_value(spec.values[v]), at});
-      if (designs_given)
-        point.push_back(
-            {"controller.design", "\"" + std::string(name_of(designs[d])) + "\"", base.where("sweep.designs")});
-      try {
-        scenarios.push_back(load_scenario(path, point));
-      } catch (const ScenarioError& e) {
-        for (Diagnostic p : e.diagnostics()) {
-          p.message += " (sweep point " + spec.parameter + " = " + csv_value(spec.values[v]) +
-                       (designs_given ? ", design " + std::string(name_of(designs[d])) : std::string()) + ")";
-          if (!seen(p)) problems.push_back(std::move(p));
+  for (std::size_t v = 0; v < shape.values; ++v) {
+    for (std::size_t r = 0; r < shape.samples; ++r) {
+      for (std::size_t d = 0; d < designs.size(); ++d) {
+        std::vector<Override> point = overrides;
+        std::string label;
+        if (!spec.parameter.empty()) {
+          const Location at = v < spec.value_locations.size() ? spec.value_locations[v] : base.where("sweep.values");
+          point.push_back({spec.parameter, toml_value(spec.values[v]), at});
+          label = spec.parameter + " = " + csv_value(spec.values[v]);
+        }
+        for (std::size_t k = 0; k < spec.random.size(); ++k) {
+          const std::string x = drawn_text(spec, k, r);
+          point.push_back({spec.random[k].key, x, spec.random[k].where});
+          label += (label.empty() ? "" : ", ") + spec.random[k].key + " = " + x;
+        }
+        if (!spec.random.empty()) label += ", sample " + std::to_string(r + 1);
+        if (designs_given) {
+          point.push_back(
+              {"controller.design", "\"" + std::string(name_of(designs[d])) + "\"", base.where("sweep.designs")});
+          label += ", design " + std::string(name_of(designs[d]));
+        }
+        try {
+          scenarios.push_back(load_scenario(path, point));
+        } catch (const ScenarioError& e) {
+          for (Diagnostic p : e.diagnostics()) {
+            p.message += " (sweep point " + label + ")";
+            if (!seen(p)) problems.push_back(std::move(p));
+          }
         }
       }
     }
@@ -263,8 +333,8 @@ SweepResult compute_sweep(const std::string& path, const std::vector<Override>& 
   const Scenario base = load_scenario(path, overrides);
   if (!base.sweep)
     throw ScenarioError({Diagnostic{base.where(""), "sweep",
-                                    "required table is missing (expected [sweep] with parameter and values: "
-                                    "`nlhinf sweep` runs one point per value)"}});
+                                    "required table is missing (expected [sweep] with parameter and values, or "
+                                    "random and samples: `nlhinf sweep` runs one point per value or sample)"}});
   if (!base.simulation.duration)
     throw ScenarioError({Diagnostic{base.where("simulation"), "simulation.duration",
                                     "required key is missing (expected a number > 0: the simulated time in s "
@@ -278,22 +348,30 @@ SweepResult compute_sweep(const std::string& path, const std::vector<Override>& 
       designs_given ? spec.designs : std::vector<DesignMethod>{base.controller.design};
   const bool open_loop = mode_info(base.controller.mode).gains.count() == 0;
 
-  // Every (value, design) scenario, validated before anything runs.
-  const std::size_t V = spec.values.size(), S = seeds.size(), D = designs.size();
+  // Every (value, sample, design) scenario, validated before anything runs.
+  const Shape shape(spec, designs.size());
+  const std::size_t V = shape.values, R = shape.samples, S = seeds.size(), D = designs.size();
   const std::vector<Scenario> scenarios = load_sweep_points(path, overrides, base);
-  const auto scenario_of = [&](std::size_t v, std::size_t d) -> const Scenario& { return scenarios[v * D + d]; };
 
-  std::vector<std::string> columns{spec.parameter};
+  // Leading columns: the swept key, the drawn keys and the sample number, as given.
+  std::vector<std::string> columns;
+  if (!spec.parameter.empty()) columns.push_back(spec.parameter);
+  for (const RandomKey& k : spec.random) columns.push_back(k.key);
+  if (!spec.random.empty()) columns.push_back("sample");
+  const std::size_t keys = columns.size();
   for (const std::string& c : sweep_columns()) columns.push_back(c);
   SweepResult result{CsvTable(std::move(columns)), 0, 0, 0, 0, {}, 0, 1, base.units};
-  result.points = V * S * D;
+  result.points = V * R * S * D;
   const PointRange range = shard_range(result.points, options.shard);
-  const auto point_at = [&](std::size_t p) { return Point{p / (S * D), seeds[(p / D) % S], p % D}; };
+  const auto point_at = [&](std::size_t p) {
+    return Point{p / (R * S * D), (p / (S * D)) % R, seeds[(p / D) % S], p % D};
+  };
   const unsigned jobs = options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
   result.jobs = jobs;
 
   // The distinct designs this shard needs, computed once each (in parallel: each is deterministic).
-  const bool shared_designs = design_independent(spec.parameter);
+  // The drawn keys never change the design (read_random refuses those that could).
+  const bool shared_designs = spec.parameter.empty() || design_independent(spec.parameter);
   const auto design_key = [&](const Point& p) { return shared_designs ? p.design : p.value * D + p.design; };
   std::map<std::size_t, std::size_t> design_slot;  // design key → index into design_outcomes
   std::vector<std::size_t> design_keys;
@@ -314,7 +392,8 @@ SweepResult compute_sweep(const std::string& path, const std::vector<Override>& 
       design_keys.size(), jobs,
       [&](std::size_t i) {
         const std::size_t key = design_keys[i];
-        const Scenario& s = shared_designs ? scenario_of(0, key) : scenario_of(key / D, key % D);
+        const Scenario& s =
+            shared_designs ? scenarios[shape.scenario(0, 0, key)] : scenarios[shape.scenario(key / D, 0, key % D)];
         try {
           design_outcomes[i].row = compute_design(s);
         } catch (const ScenarioError&) {
@@ -335,17 +414,30 @@ SweepResult compute_sweep(const std::string& path, const std::vector<Override>& 
       [&](std::size_t i) {
         const std::size_t p = range.first + i;
         const Point pt = point_at(p);
-        Scenario s = scenario_of(pt.value, pt.design);
+        Scenario s = scenarios[shape.scenario(pt.value, pt.sample, pt.design)];
         s.gust.seed = pt.seed;
         PointOutcome& out = outcomes[i];
-        out.fields = {csv_value(spec.values[pt.value]), format_number(pt.seed),
-                      std::string(name_of(designs[pt.design]))};
+        std::string label;
+        if (!spec.parameter.empty()) {
+          out.fields.push_back(csv_value(spec.values[pt.value]));
+          label = spec.parameter + " = " + out.fields.back() + ", ";
+        }
+        for (std::size_t k = 0; k < spec.random.size(); ++k) {
+          out.fields.push_back(format_number(draw(spec.random[k], spec.random_seed, pt.sample)));
+          label += spec.random[k].key + " = " + out.fields.back() + ", ";
+        }
+        if (!spec.random.empty()) {
+          out.fields.push_back(std::to_string(pt.sample + 1));
+          label += "sample " + out.fields.back() + ", ";
+        }
+        out.fields.push_back(format_number(pt.seed));
+        out.fields.push_back(std::string(name_of(designs[pt.design])));
         const DesignRow* row = nullptr;
         if (!open_loop) {
           const DesignOutcome& design = design_outcomes[design_slot.at(design_key(pt))];
           if (!design.row) {
             out.kind = PointOutcome::Kind::no_gains;
-            fail_point(out.fields, "no_gains");
+            fail_point(out.fields, keys, "no_gains", "");
             out.message = "point " + std::to_string(p + 1) + ": " + design.message;
             return;
           }
@@ -371,15 +463,15 @@ SweepResult compute_sweep(const std::string& path, const std::vector<Override>& 
           out.fields.push_back(number(r.metrics.peak_force));
           out.fields.push_back(number(r.metrics.peak_force / r.weight));
           out.fields.push_back(number(r.metrics.peak_moment));
+          out.fields.push_back("1");
         } catch (const ScenarioError&) {
           throw;
         } catch (const Error& e) {
           if (e.code() != ExitCode::numerical_failure) throw;
           out.kind = PointOutcome::Kind::integrator_failure;
-          fail_point(out.fields, "integrator_failure");
-          out.message = "point " + std::to_string(p + 1) + " (" + spec.parameter + " = " +
-                        csv_value(spec.values[pt.value]) + ", seed " + format_number(pt.seed) + ", design " +
-                        std::string(name_of(designs[pt.design])) +
+          fail_point(out.fields, keys, "integrator_failure", "0");
+          out.message = "point " + std::to_string(p + 1) + " (" + label + "seed " + format_number(pt.seed) +
+                        ", design " + std::string(name_of(designs[pt.design])) +
                         "): " + (e.lines().empty() ? e.what() : e.lines()[0]);
         }
       },

@@ -1,14 +1,18 @@
 #pragma once
 /// @file
-/// `nlhinf sweep`: every combination of sweep.values × sweep.seeds × sweep.designs, one `sweep`
-/// CSV row each (docs/csv-format.md), in a stable order, in parallel, optionally one shard of it.
+/// `nlhinf sweep`: every combination of sweep.values × samples × sweep.seeds × sweep.designs, one
+/// `sweep` CSV row each (docs/csv-format.md), in a stable order, in parallel, optionally one shard.
 ///
-/// - Points in value-major order: for each value, for each seed, for each design. Seeds default to
+/// - A Monte Carlo sweep (sweep.random, sweep.samples) draws each random key's value of sample r
+///   as a pure function of (sweep.random_seed, the key, r) (Philox, gust/philox.hpp): independent
+///   of gust.seed, --jobs and --shard. Without a grid (sweep.parameter) the points are the samples.
+/// - Points in value-major order: for each value, for each sample, for each seed, for each design. Seeds default to
 ///   [gust.seed] (1), designs to [controller.design]. Point p (0-based) of P belongs to shard K of
 ///   N when floor((K−1)·P/N) ≤ p < floor(K·P/N): shards are contiguous, so `cat` of the shard
 ///   outputs in shard order is the whole sweep, byte for byte. Only shard 1 writes the metadata
 ///   lines and the header.
-/// - Each point is the scenario with `--set PARAMETER=VALUE` (and controller.design when
+/// - Each point is the scenario with `--set PARAMETER=VALUE`, `--set KEY=DRAW` per random key (and controller.design
+/// when
 ///   sweep.designs is given) validated exactly like the file, then gust.seed = the point's seed.
 ///   Every (value, design) is validated before anything runs (load_sweep_points, which `check`
 ///   runs too): an invalid point is exit 3, reported at the value's position in sweep.values.
@@ -19,7 +23,8 @@
 /// - status: ok | uncertified (simulated, but the gains' certificate is not negative or the
 ///   optimizing design missed its request: no L2-gain guarantee) | no_gains (the design found no
 ///   gains; numbers empty) | integrator_failure (numbers empty; exit 5 after the whole CSV is
-///   written).
+///   written). bounded: 1 when the run reached the end of simulation.duration with a finite
+///   state, 0 when its integration failed (a diverging loop), empty without gains.
 /// - Results do not depend on --jobs: each point is computed independently and deterministically
 ///   and rows are written in point order.
 
