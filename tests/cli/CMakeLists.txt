@@ -263,7 +263,7 @@ nlhinf_cli_test("run with actuators and a delay: rk4_hold by default, the plant 
        "\n# plant: the model, actuators fx: tau = 1e-04 s; fy: tau = 1e-04 s;[^\n]*, delay 2e-04 s\n")
 nlhinf_cli_test("run with a plant delay and an exponential integrator is exit 3 naming simulation.method, no file"
   ARGS run ${_scenarios}/lynx_hover_gauss_markov.toml --set plant.delay=0.0002
-       --set simulation.method=exponential_rk4_gust -o @WORK@/out.csv EXIT 3
+       --set "simulation.method=\"exponential_rk4_gust\"" -o @WORK@/out.csv EXIT 3
   STDERR "--set simulation.method: exponential_rk4_gust linearizes the loop without actuators or a delay" NO_FILES)
 nlhinf_cli_test("run with plant.mass_scale: the summary gives the peak demand as force, load factor and moment"
   ARGS run ${_gust} --set simulation.duration=0.5 --set plant.mass_scale=1.1 -o @WORK@/out.csv
