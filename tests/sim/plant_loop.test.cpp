@@ -248,6 +248,80 @@ TEST_CASE("plant loop: the sampled controller's delayed command arrives t_k + ta
   }
 }
 
+TEST_CASE("plant loop: a velocity sensor bias b moves the settled state to sigma = -b (closed form)") {
+  // The law reads σ + b: σ̇ = −k (σ + b), σ(t) = −b + (σ(0) + b) e^{−kt}.
+  Sensorsd sensors;
+  sensors.velocity_bias << 1.5, -0.5, 0.25;
+  const LinearPlant plant(linear_loop(), Actuatorsd{}, 0.0, sensors);
+  const auto tr = simulate(plant, initial(plant, kSigma0, Vector3<double>::Zero()),
+                           cvode_options(sim::Method::bdf, 1.0, 0.01, 0, 1e-10, 1e-12));
+  REQUIRE(tr.report.ok());
+  double e = 0;
+  for (std::size_t i = 0; i < tr.t.size(); ++i) {
+    const Vector3<double> expected =
+        -sensors.velocity_bias + (kSigma0 + sensors.velocity_bias) * std::exp(-kRate * tr.t[i]);
+    e = std::max(e, (tr.x[i].head<3>() - expected).cwiseAbs().maxCoeff() / kSigma0.norm());
+  }
+  CHECK(e < 1e-8);
+}
+
+TEST_CASE("plant loop: an attitude sensor bias makes mode 2 settle turned by it (the law nulls what it reads)") {
+  // Mode 2 at Ω0 = 0 settles where the reading q ⊗ q(b) is the identity: q = q(b)⁻¹, angle |b|.
+  const Design d = f16_design(Gains::bounds, true);
+  const auto loop = make_loop<Mode2>(d, sim::NoGust<double>());
+  Sensorsd sensors;
+  sensors.attitude_bias << 0.02, -0.01, 0.015;  // rad
+  const sim::PlantLoop<decltype(loop)> plant(loop, Actuatorsd{}, 0.0, sensors);
+  const auto tr = simulate(plant, initial(plant, Vector3<double>::Zero(), Vector3<double>::Zero()),
+                           cvode_options(sim::Method::bdf, 2.0, 0.01, 0, 1e-10, 1e-12));
+  REQUIRE(tr.report.ok());
+  const Quaternion<double> q = decltype(plant)::attitude(tr.x.back());
+  const Quaternion<double> reading = quaternion_product(q, quaternion_from_rotation_vector(sensors.attitude_bias));
+  CHECK(reading.tail<3>().norm() < 1e-7);  // the slow attitude pole (17.5 /s) has decayed by e^-35
+  CHECK(geodesic_distance(q) == Approx(sensors.attitude_bias.norm()).epsilon(1e-6));
+}
+
+TEST_CASE("plant loop: sampled sensor noise is white with its rms, reproducible, and follows its own seed") {
+  Sensorsd sensors;
+  sensors.velocity_noise << 0.5, 1.0, 2.0;
+  sensors.seed = 11;
+  const SampledPlant plant(sampled_linear(100), Actuatorsd{}, 0.0, sensors);
+  // At the trim the command of sample k is −Cσ n_k: the noise itself, sample after sample.
+  const int n = 4000;
+  auto noise_of = [&](const SampledPlant& p) {
+    std::vector<Vector3<double>> out;
+    auto x = p.trim_state();
+    for (int k = 0; k < n; ++k) {
+      (void)p.hold(x);
+      out.push_back(-SampledPlant::InnerLoop::control(SampledPlant::inner_state(x)).head<3>() / kCSigma);
+    }
+    return out;
+  };
+  const auto draws = noise_of(plant);
+  Vector3<double> mean = Vector3<double>::Zero(), square = Vector3<double>::Zero();
+  double xy = 0;
+  for (const auto& v : draws) {
+    mean += v;
+    square += v.cwiseProduct(v);
+    xy += v(0) * v(1);
+  }
+  mean /= n;
+  const Vector3<double> sd = (square / n - mean.cwiseProduct(mean)).cwiseSqrt();
+  for (int i = 0; i < 3; ++i) {
+    const double rms = sensors.velocity_noise(i);
+    CHECK(std::abs(mean(i)) < 4 * rms / std::sqrt(double(n)));          // 4 standard errors
+    CHECK(std::abs(sd(i) / rms - 1) < 4 / std::sqrt(2.0 * double(n)));  // sd's standard error 1/sqrt(2n)
+  }
+  CHECK(std::abs(xy / n / (sd(0) * sd(1))) < 4 / std::sqrt(double(n)));  // independent axes
+  double lag1 = 0;                                                       // white: successive samples uncorrelated
+  for (int k = 1; k < n; ++k) lag1 += draws[std::size_t(k)](2) * draws[std::size_t(k - 1)](2);
+  CHECK(std::abs(lag1 / (n - 1) / (sd(2) * sd(2))) < 4 / std::sqrt(double(n)));
+  // The same seed gives the same draws; another seed others.
+  CHECK(noise_of(plant)[123] == draws[123]);
+  sensors.seed = 12;
+  CHECK(noise_of(SampledPlant(sampled_linear(100), Actuatorsd{}, 0.0, sensors))[123] != draws[123]);
+}
+
 TEST_CASE("plant loop: exponential_rk4 refuses a plant with actuators or a delay") {
   const LinearPlant plant(linear_loop(), first_order(0.01), 0.0);
   const auto tr = simulate(plant, initial(plant, kSigma0, Vector3<double>::Zero()), etd_options(4, 1.0, 0.01, 0));

@@ -136,6 +136,32 @@ template <class Scalar>
   return quaternion_from_euler(Euler321<Scalar>{rad(0), rad(1), rad(2)});
 }
 
+/// The Hamilton product a ⊗ b = [a0 b0 − a·b; a0 b + b0 a + a × b] (scalar first). With the
+/// kinematics of Eq. (34), q̇ = ½ q ⊗ [0; Ω], a right factor rotates the body axes: q ⊗ p is the
+/// attitude of body axes turned by p from those of q.
+template <class Scalar>
+[[nodiscard]] Quaternion<Scalar> quaternion_product(const Quaternion<Scalar>& a, const Quaternion<Scalar>& b) noexcept {
+  const Vector3<Scalar> av = a.template tail<3>(), bv = b.template tail<3>();
+  Quaternion<Scalar> p;
+  p(0) = a(0) * b(0) - av.dot(bv);
+  p.template tail<3>() = a(0) * bv + b(0) * av + cross(av, bv);
+  return p;
+}
+
+/// The unit quaternion of the rotation vector θ (angle |θ| about θ/|θ|, radians):
+/// [cos(|θ|/2); sin(|θ|/2) θ/|θ|], the identity for θ = 0.
+template <class Scalar>
+[[nodiscard]] Quaternion<Scalar> quaternion_from_rotation_vector(const Vector3<Scalar>& theta) noexcept {
+  using std::cos;
+  using std::sin;
+  const Scalar angle = theta.norm();
+  if (!(angle > Scalar(0))) return identity_quaternion<Scalar>();
+  Quaternion<Scalar> q;
+  q(0) = cos(angle / Scalar(2));
+  q.template tail<3>() = (sin(angle / Scalar(2)) / angle) * theta;
+  return q;
+}
+
 using Euler321d = Euler321<double>;
 using Euler321f = Euler321<float>;
 

@@ -2,15 +2,18 @@
 /// @file
 /// The plant: the vehicle the controller actually flies, as opposed to the model its law was
 /// designed for (Sec. III). The paper's certificate assumes the plant is the model, with ideal
-/// force and moment actuators and no delay; a Plant states how the true vehicle differs — its own
-/// m_s and I_M, a lag per control channel between the commanded and the applied force or moment,
-/// and a pure transport delay of the whole command (docs/robustness.md).
+/// force and moment actuators, no delay and exact measurements; a Plant states how the true
+/// vehicle differs — its own m_s and I_M, a lag per control channel between the commanded and the
+/// applied force or moment, a pure transport delay of the whole command, and sensor biases and
+/// noise (docs/robustness.md).
 ///
 /// Actuator of channel j (fx, fy, fz, l, m, n), applied a_j for commanded v_j:
 ///   ideal          a_j = v_j                                   (τ_j = 0 and ω_j = 0)
 ///   first order    τ_j ȧ_j = v_j − a_j                         (τ_j > 0)
 ///   second order   ä_j = ω_j² (v_j − a_j) − 2 ζ_j ω_j ȧ_j       (ω_j > 0)
 /// each with unit static gain. The delay τ_d shifts the command: v(t) = u(t − τ_d).
+
+#include <cstdint>
 
 #include "nlhinf/core/mass_properties.hpp"
 #include "nlhinf/core/types.hpp"
@@ -78,15 +81,60 @@ struct Actuators {
 using Actuatorsd = Actuators<double>;
 using Actuatorsf = Actuators<float>;
 
-/// The true vehicle: its mass properties, actuators and transport delay.
+/// A sensor noise level (rms of one axis): finite, ≥ 0.
+template <class Scalar>
+[[nodiscard]] constexpr bool is_valid_sensor_noise(Scalar x) noexcept {
+  return detail::is_finite(x) && x >= Scalar(0);
+}
+
+/// What the law measures instead of the truth: Σ̃ = Σ + b_Σ + n_Σ, Ω̃ = Ω + b_Ω + n_Ω and
+/// q̃ = q ⊗ q(b_q + n_q) (core/attitude.hpp: body axes turned by the rotation vector b_q + n_q).
+/// The biases b are constant; the noises n are white, drawn once per sample of the sampled-data
+/// controller (an independent standard normal per axis, scaled by its rms), from a stream of their
+/// own (sim/plant_loop.hpp).
+template <class Scalar>
+struct Sensors {
+  Vector3<Scalar> velocity_bias = Vector3<Scalar>::Zero();   ///< b_Σ (ft/s or m/s)
+  Vector3<Scalar> rate_bias = Vector3<Scalar>::Zero();       ///< b_Ω (rad/s)
+  Vector3<Scalar> attitude_bias = Vector3<Scalar>::Zero();   ///< b_q, a rotation vector (rad)
+  Vector3<Scalar> velocity_noise = Vector3<Scalar>::Zero();  ///< rms of n_Σ per axis
+  Vector3<Scalar> rate_noise = Vector3<Scalar>::Zero();      ///< rms of n_Ω per axis
+  Vector3<Scalar> attitude_noise = Vector3<Scalar>::Zero();  ///< rms of n_q per axis (rad)
+  std::uint64_t seed = 1;                                    ///< the noise stream's seed
+
+  [[nodiscard]] bool has_bias() const noexcept {
+    return !velocity_bias.isZero(Scalar(0)) || !rate_bias.isZero(Scalar(0)) || !attitude_bias.isZero(Scalar(0));
+  }
+  [[nodiscard]] bool has_noise() const noexcept {
+    return !velocity_noise.isZero(Scalar(0)) || !rate_noise.isZero(Scalar(0)) || !attitude_noise.isZero(Scalar(0));
+  }
+  /// Whether the law measures the truth.
+  [[nodiscard]] bool ideal() const noexcept { return !has_bias() && !has_noise(); }
+  /// Whether every value is finite and every noise level ≥ 0.
+  [[nodiscard]] bool valid() const noexcept {
+    for (int i = 0; i < 3; ++i)
+      if (!is_valid_sensor_noise(velocity_noise(i)) || !is_valid_sensor_noise(rate_noise(i)) ||
+          !is_valid_sensor_noise(attitude_noise(i)))
+        return false;
+    return detail::all_finite(velocity_bias) && detail::all_finite(rate_bias) && detail::all_finite(attitude_bias);
+  }
+};
+
+using Sensorsd = Sensors<double>;
+using Sensorsf = Sensors<float>;
+
+/// The true vehicle: its mass properties, actuators, transport delay and sensors.
 template <class Scalar>
 struct Plant {
   MassProperties<Scalar> body;  ///< the true m_s and I_M
   Actuators<Scalar> actuators;  ///< ideal unless given
   Scalar delay = Scalar(0);     ///< τ_d (s) of every channel's command
+  Sensors<Scalar> sensors;      ///< exact unless given
 
   /// The model itself: `body`, ideal actuators, no delay.
-  [[nodiscard]] static Plant of(const MassProperties<Scalar>& model) noexcept { return Plant{model, {}, Scalar(0)}; }
+  [[nodiscard]] static Plant of(const MassProperties<Scalar>& model) noexcept {
+    return Plant{model, {}, Scalar(0), {}};
+  }
 };
 
 using Plantd = Plant<double>;

@@ -23,6 +23,13 @@
 ///     queues it and the schedule restarts the integrator at each arrival); until the first
 ///     arrival the plant applies the command of the sample at t = 0 (the same convention).
 ///
+/// The sensors (core/plant.hpp, Sensors): the law reads σ̃ = σ + b_Σ + n_Σ, ω̃ = ω + b_Ω + n_Ω
+/// (Σ̃ − Σ0 = σ̃, as Ω̃ − Ω0 = ω̃) and q̃ = q ⊗ q(b_q + n_q). The noise of sample k is a pure function
+/// of (Sensors::seed, k, the axis): nine Philox normal streams of their own run (gust/philox.hpp),
+/// the k-th draw of each, independent of the gust's streams; k is the sample counter of the state.
+/// The continuous law takes the biases only (noise has a sample instant: use the sampled
+/// controller).
+///
 /// Outputs: `control(x)` (the CSV's fx … n, the metrics' peaks, and the u of ∫z̄ᵀz̄) is what the
 /// actuators apply — the force and moment the vehicle feels.
 ///
@@ -30,10 +37,13 @@
 /// the loop; the open-loop twin has none). One loop object per thread.
 
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <type_traits>
 
+#include "nlhinf/core/attitude.hpp"
 #include "nlhinf/core/plant.hpp"
+#include "nlhinf/gust/philox.hpp"
 #include "nlhinf/sim/closed_loop.hpp"
 #include "nlhinf/sim/delay_history.hpp"
 #include "nlhinf/sim/loop_traits.hpp"
@@ -67,10 +77,14 @@ class PlantLoop {
   using Sample = LoopSample<Scalar>;
   using History = DelayHistory<Scalar>;
 
-  /// `inner` flying through `actuators` (valid: Actuators::valid) and the delay τ_d ≥ 0 (s).
-  /// Allocates the history of a continuous law with τ_d > 0.
-  PlantLoop(const Inner& inner, const Actuators<Scalar>& actuators, Scalar delay)
-      : inner_(inner), actuators_(actuators), delay_(delay) {
+  /// The Philox run of the sensor noise (the gust's streams use run 0).
+  static constexpr std::uint32_t sensor_noise_run = 0x5345;  // "SE"
+
+  /// `inner` flying through `actuators` (valid: Actuators::valid) and the delay τ_d ≥ 0 (s), its
+  /// law reading `sensors` (valid; noise only with a sampled inner loop). Allocates the history of
+  /// a continuous law with τ_d > 0.
+  PlantLoop(const Inner& inner, const Actuators<Scalar>& actuators, Scalar delay, const Sensors<Scalar>& sensors = {})
+      : inner_(inner), actuators_(actuators), delay_(delay), sensors_(sensors) {
     for (int j = 0; j < 6; ++j) {
       order_[j] = actuators.order(j);
       if (order_[j] == ActuatorOrder::first) inverse_time_constant_[j] = Scalar(1) / actuators.time_constant(j);
@@ -89,6 +103,7 @@ class PlantLoop {
   [[nodiscard]] const Actuators<Scalar>& actuators() const noexcept { return actuators_; }
   /// τ_d (s).
   [[nodiscard]] Scalar delay() const noexcept { return delay_; }
+  [[nodiscard]] const Sensors<Scalar>& sensors() const noexcept { return sensors_; }
   [[nodiscard]] const MassProperties<Scalar>& body() const noexcept { return inner_.body(); }
   [[nodiscard]] const Trim<Scalar>& trim() const noexcept { return inner_.trim(); }
   [[nodiscard]] const Mode& mode() const noexcept { return inner_.mode(); }
@@ -128,11 +143,12 @@ class PlantLoop {
 
   // ---- the sampled-data controller (is_sampled) ----------------------------------------------
 
-  /// A sample whose command applies at once (no delay): the inner loop's hold().
+  /// A sample whose command applies at once (no delay): the inner loop's hold() on the sensors'
+  /// reading.
   template <bool S = is_sampled, class = std::enable_if_t<S>>
   ControllerStatus hold(State& x) const noexcept {
     InnerState xi = inner_state(x);
-    const ControllerStatus status = inner_.hold(xi);
+    const ControllerStatus status = sensors_.ideal() ? inner_.hold(xi) : inner_.hold(xi, reading(xi));
     x.template head<inner_size>() = xi;
     return status;
   }
@@ -141,7 +157,7 @@ class PlantLoop {
   template <bool S = is_sampled, class = std::enable_if_t<S>>
   [[nodiscard]] Vector6<Scalar> sample_command(State& x, const Vector6<Scalar>& previous) const noexcept {
     InnerState xi = inner_state(x);
-    const Command<Scalar> c = inner_.sample_command(xi, previous);
+    const Command<Scalar> c = inner_.sample_command(xi, previous, reading(xi));
     x.template head<inner_size>() = xi;
     Vector6<Scalar> u;
     u << c.force, c.moment;
@@ -182,11 +198,30 @@ class PlantLoop {
       return Inner::control(inner_state(x));
     } else {
       if (!inner_.controlled()) return Vector6<Scalar>::Zero();
-      if (!history_ || history_->empty()) return inner_.control(inner_state(x));
+      if (!history_ || history_->empty()) {
+        if (!sensors_.has_bias()) return inner_.control(inner_state(x));
+        return inner_.mode().control(Mode::state(biased(Inner::deviation(inner_state(x)))));
+      }
       const typename History::Point y = history_->at(x(clock_index) - delay_);
       const Deviation<Scalar> past{y.template head<3>(), y.template segment<3>(3), y.template tail<4>()};
-      return inner_.mode().control(Mode::state(past));
+      return inner_.mode().control(Mode::state(sensors_.has_bias() ? biased(past) : past));
     }
+  }
+
+  /// The sensors' error of sample k: b + n_k (velocity, rate, attitude rotation vector).
+  [[nodiscard]] Vector<Scalar, 9> sensor_error(std::uint64_t k) const noexcept {
+    Vector<Scalar, 9> e;
+    e << sensors_.velocity_bias, sensors_.rate_bias, sensors_.attitude_bias;
+    if (!sensors_.has_noise()) return e;
+    Vector<Scalar, 9> rms;
+    rms << sensors_.velocity_noise, sensors_.rate_noise, sensors_.attitude_noise;
+    for (int i = 0; i < 9; ++i) {
+      if (rms(i) == Scalar(0)) continue;
+      NormalStream stream(sensors_.seed, sensor_noise_run, static_cast<std::uint32_t>(i));
+      stream.discard(k);
+      e(i) += rms(i) * Scalar(stream.next());
+    }
+    return e;
   }
 
   /// What the actuators apply at x: the command itself on ideal channels, a_j on the others.
@@ -234,6 +269,26 @@ class PlantLoop {
   }
 
  private:
+  /// The sampled controller's reading at x: the truth with the error of this sample (the k-th, k
+  /// the samples taken so far).
+  template <bool S = is_sampled, class = std::enable_if_t<S>>
+  [[nodiscard]] Measurement<Scalar> reading(const InnerState& xi) const noexcept {
+    Measurement<Scalar> m = inner_.measurement(xi);
+    if (sensors_.ideal()) return m;
+    const Vector<Scalar, 9> e = sensor_error(static_cast<std::uint64_t>(Inner::counts(xi).samples));
+    m.velocity += e.template head<3>();
+    m.body_rate += e.template segment<3>(3);
+    m.attitude = quaternion_product(m.attitude, quaternion_from_rotation_vector(Vector3<Scalar>(e.template tail<3>())));
+    return m;
+  }
+  /// The continuous law's reading of the deviation d: its biases.
+  [[nodiscard]] Deviation<Scalar> biased(Deviation<Scalar> d) const noexcept {
+    d.sigma += sensors_.velocity_bias;
+    d.omega += sensors_.rate_bias;
+    d.attitude = quaternion_product(d.attitude, quaternion_from_rotation_vector(sensors_.attitude_bias));
+    return d;
+  }
+
   [[nodiscard]] Vector6<Scalar> applied(const State& x, const Vector6<Scalar>& v) const noexcept {
     Vector6<Scalar> a = v;
     for (int j = 0; j < 6; ++j)
@@ -250,6 +305,7 @@ class PlantLoop {
   Inner inner_;
   Actuators<Scalar> actuators_;
   Scalar delay_;
+  Sensors<Scalar> sensors_;
   ActuatorOrder order_[6] = {};
   Scalar inverse_time_constant_[6] = {};
   Scalar frequency_squared_[6] = {};

@@ -121,12 +121,16 @@ class SampledLoop {
   /// The sample at this instant: the controller's command from measurement(x) replaces the held
   /// one (the previous held command is what a rejected measurement keeps), counters updated.
   /// Returns the controller's status word (clean for the open-loop twin).
-  ControllerStatus hold(State& x) const noexcept {
+  ControllerStatus hold(State& x) const noexcept { return hold(x, measurement(x)); }
+
+  /// The same with the sensors' reading m instead of measurement(x) (sensor errors:
+  /// sim/plant_loop.hpp).
+  ControllerStatus hold(State& x, const Measurement<Scalar>& m) const noexcept {
     Command<Scalar> previous;
     previous.force = x.template segment<3>(command_index);
     previous.moment = x.template segment<3>(command_index + 3);
     Command<Scalar> c;  // zero, clean: the twin
-    if (controlled_) c = controller_.compute(measurement(x), previous);
+    if (controlled_) c = controller_.compute(m, previous);
     x.template segment<3>(command_index) = c.force;
     x.template segment<3>(command_index + 3) = c.moment;
     x(counter_index + 0) += Scalar(1);
@@ -136,15 +140,16 @@ class SampledLoop {
   }
 
   /// The sample at this instant when its command reaches the plant later (a transport delay,
-  /// sim/plant_loop.hpp): the controller's command from measurement(x), `previous` the last one
+  /// sim/plant_loop.hpp): the controller's command from the reading m, `previous` the last one
   /// computed (what a rejected measurement keeps); the counters of x are updated, the held command
   /// is not (apply() does that when the command arrives).
-  [[nodiscard]] Command<Scalar> sample_command(State& x, const Vector6<Scalar>& previous) const noexcept {
+  [[nodiscard]] Command<Scalar> sample_command(State& x, const Vector6<Scalar>& previous,
+                                               const Measurement<Scalar>& m) const noexcept {
     Command<Scalar> last;
     last.force = previous.template head<3>();
     last.moment = previous.template tail<3>();
     Command<Scalar> c;  // zero, clean: the twin
-    if (controlled_) c = controller_.compute(measurement(x), last);
+    if (controlled_) c = controller_.compute(m, last);
     x(counter_index + 0) += Scalar(1);
     if (c.status.any_saturated()) x(counter_index + 1) += Scalar(1);
     if (c.status.rejected()) x(counter_index + 2) += Scalar(1);
