@@ -259,12 +259,12 @@ nlhinf_cli_test("margins of a loop that the delay destabilizes: the rows, and a 
 nlhinf_cli_test("run with actuators and a delay: rk4_hold by default, the plant in the metadata"
   ARGS run ${_scenarios}/lynx_hover_gauss_markov.toml --set simulation.duration=0.2 --set plant.delay=0.0002
        --set plant.actuator_time_constant=0.0001
-  STDOUT "\n# integrator: rk4_hold[^\n]*the default with a gust and actuators or a delay \\(\\[plant\\]\\)"
+  STDOUT "\n# integrator: rk4_hold[^\n]*the default with a gust and actuators, a delay or sensor errors \\(\\[plant\\], \\[sensor\\]\\)"
        "\n# plant: the model, actuators fx: tau = 1e-04 s; fy: tau = 1e-04 s;[^\n]*, delay 2e-04 s\n")
 nlhinf_cli_test("run with a plant delay and an exponential integrator is exit 3 naming simulation.method, no file"
   ARGS run ${_scenarios}/lynx_hover_gauss_markov.toml --set plant.delay=0.0002
        --set "simulation.method=\"exponential_rk4_gust\"" -o @WORK@/out.csv EXIT 3
-  STDERR "--set simulation.method: exponential_rk4_gust linearizes the loop without actuators or a delay" NO_FILES)
+  STDERR "--set simulation.method: exponential_rk4_gust linearizes the loop without actuators, a delay or sensor errors" NO_FILES)
 nlhinf_cli_test("run with plant.mass_scale: the summary gives the peak demand as force, load factor and moment"
   ARGS run ${_gust} --set simulation.duration=0.5 --set plant.mass_scale=1.1 -o @WORK@/out.csv
   STDERR "\n  peak demand: \\|u_sigma\\| = [0-9.e+]+ lbf \\(load factor \\|u_sigma\\|/\\(m_s g\\) = [0-9.e+]+\\), \\|u_omega\\| = [0-9.e+]+ ft\\*lbf\n"

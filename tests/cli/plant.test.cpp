@@ -300,3 +300,42 @@ TEST_CASE("run: an exponential integrator with actuators or a delay is refused n
     CHECK(e.diagnostics()[0].message.find("rk4_hold, adams or bdf") != std::string::npos);
   }
 }
+
+TEST_CASE("run: a velocity sensor bias b settles the loop at sigma = -b (closed form at T)") {
+  // The law reads σ + b: σ(T) = −b + (σ(0) + b) e^{−kT}.
+  const Eigen::Vector3d b(1, 0, 0), s0(5, -2, 1);
+  const double norm = (-b + (s0 + b) * std::exp(-kForceGain)).norm();
+  CHECK(final_sigma("[sensor]\nvelocity_bias = [1.0, 0.0, 0.0]\n") == Approx(norm).epsilon(1e-7));
+}
+
+TEST_CASE("run: sensor noise needs the sampled controller, and its keys are validated") {
+  const auto problem = [](const std::string& extra, const std::vector<Override>& overrides = {}) {
+    try {
+      (void)scenario(extra, overrides);
+    } catch (const ScenarioError& e) {
+      REQUIRE(!e.diagnostics().empty());
+      return e.diagnostics()[0];
+    }
+    return Diagnostic{};
+  };
+  const Diagnostic d = problem("[sensor]\nvelocity_noise = [0.1, 0.1, 0.1]\n");
+  CHECK(d.key == "sensor.velocity_noise");
+  CHECK(d.message.find("controller.sample_rate") != std::string::npos);
+  CHECK(problem("[sensor]\nrate_noise = [0.1, -0.1, 0.1]\n", {Override{"controller.sample_rate", "100"}}).key ==
+        "sensor.rate_noise");
+  CHECK(problem("[sensor]\nvelocity_bias = [0.1, 0.1]\n").key == "sensor.velocity_bias");
+  CHECK(problem("[sensor]\nattitude_bias = [0.1, 0.1, 0.1]\n").key == "sensor.attitude_bias");  // unknown: _deg
+  // With the sampled controller: accepted, simulated, and the same seed gives the same bytes.
+  RunRequest request;
+  request.open_loop_twin = false;
+  const std::string noisy = "[sensor]\nvelocity_noise = [0.1, 0.1, 0.1]\nseed = 3\n";
+  const std::vector<Override> sampled{Override{"controller.sample_rate", "200"}};
+  const RunResult a = compute_run(scenario(noisy, sampled), {}, request);
+  const RunResult b = compute_run(scenario(noisy, sampled), {}, request);
+  CHECK(a.csv == b.csv);
+  CHECK(a.csv.find("# plant: the model, ideal actuators, delay 0 s; sensors: bias velocity [0, 0, 0]") !=
+        std::string::npos);
+  const RunResult c =
+      compute_run(scenario("[sensor]\nvelocity_noise = [0.1, 0.1, 0.1]\nseed = 4\n", sampled), {}, request);
+  CHECK(c.csv != a.csv);
+}

@@ -19,6 +19,7 @@
 #include <fstream>
 #include <limits>
 #include <set>
+#include <string_view>
 #include <utility>
 
 #include <toml++/toml.h>
@@ -670,6 +671,33 @@ void validate_plant(Reader& r, Scenario& s, bool vehicle_ok) {
   if (const auto d = r.number("plant.delay")) p.plant.delay = *d;
 }
 
+/// [sensor]: biases and noise of what the law measures (core/plant.hpp, Sensors). Noise needs the
+/// sampled-data controller: a noisy reading is taken at a sample instant.
+void validate_sensor(Reader& r, Scenario& s) {
+  if (!r.present("sensor")) return;
+  Sensorsd& sensors = s.plant.plant.sensors;
+  s.plant.sensors_given = true;
+  const double rad = Constants<double>::radians_per_degree();
+  (void)r.vector3("sensor.velocity_bias", sensors.velocity_bias);
+  (void)r.vector3("sensor.rate_bias", sensors.rate_bias);
+  if (r.vector3("sensor.attitude_bias_deg", sensors.attitude_bias)) sensors.attitude_bias *= rad;
+  const bool sampled = s.controller.sample_rate.has_value();
+  for (const char* key : {"sensor.velocity_noise", "sensor.rate_noise", "sensor.attitude_noise_deg"}) {
+    Vector3<double> v = Vector3<double>::Zero();
+    if (!r.vector3(key, v)) continue;
+    if (!sampled && !v.isZero(0)) {
+      r.problem(key,
+                "sensor noise needs the sampled-data controller (controller.sample_rate): a noisy reading is "
+                "taken at a sample instant; the continuous law takes the sensor biases only");
+      continue;
+    }
+    if (std::string_view(key) == "sensor.velocity_noise") sensors.velocity_noise = v;
+    if (std::string_view(key) == "sensor.rate_noise") sensors.rate_noise = v;
+    if (std::string_view(key) == "sensor.attitude_noise_deg") sensors.attitude_noise = v * rad;
+  }
+  if (const auto seed = r.integer("sensor.seed")) sensors.seed = static_cast<std::uint64_t>(*seed);
+}
+
 void validate_trim(Reader& r, Scenario& s, bool& trim_ok) {
   trim_ok = false;
   if (!r.present("trim")) {
@@ -1252,6 +1280,7 @@ Scenario load_scenario_text(std::string_view text, const std::string& display_pa
   validate_plant(reader, s, vehicle_ok);
   validate_trim(reader, s, trim_ok);
   validate_controller(reader, s, trim_ok);
+  validate_sensor(reader, s);
   validate_initial(reader, s);
   validate_gust(reader, s, trim_ok);
   validate_simulation(reader, s);

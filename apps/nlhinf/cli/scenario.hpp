@@ -61,8 +61,13 @@ struct PlantSpec {
   bool model_error = false;  ///< the plant's m_s or I_M differs from the model's
   nlhinf::Plantd plant;      ///< validated: body, actuators, delay
 
-  /// Whether the plant has actuator dynamics or a delay (the loop is then a sim::PlantLoop).
-  [[nodiscard]] bool dynamic() const noexcept { return !plant.actuators.ideal() || plant.delay > 0; }
+  bool sensors_given = false;  ///< [sensor] present (plant.sensors holds it)
+
+  /// Whether the plant has actuator dynamics, a delay or sensor errors (the loop is then a
+  /// sim::PlantLoop).
+  [[nodiscard]] bool dynamic() const noexcept {
+    return !plant.actuators.ideal() || plant.delay > 0 || !plant.sensors.ideal();
+  }
 };
 
 /// [trim], physical units.

@@ -44,6 +44,7 @@ const NumberRule kStepCount{" >= 1", [](double x) { return sim::is_valid_step_co
 // [plant]: the rules of the plant model's own parameters (core/plant.hpp).
 const NumberRule kScale{" > 0", [](double x) { return is_valid_plant_scale(x); }};
 const NumberRule kLag{" >= 0", [](double x) { return is_valid_lag(x); }};
+const NumberRule kSensorNoise{" >= 0", [](double x) { return is_valid_sensor_noise(x); }};
 const NumberRule kActuatorFrequency{" > 0", [](double x) { return is_valid_actuator_frequency(x); }};
 const NumberRule kActuatorDamping{" > 0", [](double x) { return is_valid_actuator_damping(x); }};
 
@@ -84,6 +85,15 @@ std::vector<KeySpec> make_keys() {
     {"plant.actuator_natural_frequency", K::channels, &kActuatorFrequency, {}, true, false},
     {"plant.actuator_damping", K::channels, &kActuatorDamping, {}, true, false},
     {"plant.delay", K::number, &kLag, {}, true, false},
+
+    {"sensor", K::table, nullptr, {}, false, false},
+    {"sensor.velocity_bias", K::vector3, nullptr, {}, false, false},
+    {"sensor.rate_bias", K::vector3, nullptr, {}, false, false},
+    {"sensor.attitude_bias_deg", K::vector3, nullptr, {}, false, false},
+    {"sensor.velocity_noise", K::vector3, &kSensorNoise, {}, false, false},
+    {"sensor.rate_noise", K::vector3, &kSensorNoise, {}, false, false},
+    {"sensor.attitude_noise_deg", K::vector3, &kSensorNoise, {}, false, false},
+    {"sensor.seed", K::integer, &kSeed, {}, true, false},
 
     {"trim", K::table, nullptr, {}, false, false},
     {"trim.velocity", K::vector3, nullptr, {}, false, false},

@@ -47,8 +47,8 @@ RunResult compute_run(const Scenario& s, const std::vector<std::string>& overrid
   if (s.plant.dynamic() && s.simulation.method && sim::is_exponential(*s.simulation.method))
     throw ScenarioError({Diagnostic{s.where("simulation.method"), "simulation.method",
                                     std::string(sim::name_of(*s.simulation.method)) +
-                                        " linearizes the loop without actuators or a delay and cannot integrate "
-                                        "[plant]'s: use rk4_hold, adams or bdf"}});
+                                        " linearizes the loop without actuators, a delay or sensor errors and cannot "
+                                        "integrate those of [plant] and [sensor]: use rk4_hold, adams or bdf"}});
   RunResult result;
   result.units = s.units;
   result.weight = s.plant.plant.body.mass() * standard_gravity(s.units);

@@ -50,7 +50,7 @@ enum class IntegratorReason {
   twin,            ///< the open-loop twin of a defaulted gust run: rk4_hold (not stiff, drifts from the trim)
   non_stiff,       ///< no gust, the loop's stiffness ρ·T at or below kStiffnessLimit: adams
   stiff,           ///< no gust, ρ·T above kStiffnessLimit: bdf
-  plant,           ///< with a gust and actuators or a delay ([plant]): rk4_hold (the exponential methods cannot)
+  plant,           ///< with a gust and actuators, a delay or sensor errors: rk4_hold (the exponential methods cannot)
 };
 
 /// The integrator of one integration, as resolved.

@@ -507,12 +507,13 @@ void run_loop(Context& c, const Loop& loop, MakeNoise make_noise) {
   }
 }
 
-/// Runs `loop`, or ([plant] with actuators or a delay) the loop flying them (sim::PlantLoop).
+/// Runs `loop`, or ([plant] with actuators or a delay, [sensor] errors) the loop flying them
+/// (sim::PlantLoop).
 template <class Loop, class MakeNoise>
 void run_plant(Context& c, const Loop& loop, MakeNoise make_noise) {
   const PlantSpec& plant = c.scenario.plant;
   if (plant.dynamic()) {
-    run_loop(c, sim::PlantLoop<Loop>(loop, plant.plant.actuators, plant.plant.delay), make_noise);
+    run_loop(c, sim::PlantLoop<Loop>(loop, plant.plant.actuators, plant.plant.delay, plant.plant.sensors), make_noise);
     return;
   }
   run_loop(c, loop, make_noise);

@@ -77,7 +77,9 @@ std::string describe(const IntegratorChoice& c) {
     case IntegratorReason::away_from_trim: text += "; the default with a gust away from the trim"; break;
     case IntegratorReason::sampled: text += "; the default with a gust and a sampled-data controller"; break;
     case IntegratorReason::twin: text += "; the default of the open-loop twin"; break;
-    case IntegratorReason::plant: text += "; the default with a gust and actuators or a delay ([plant])"; break;
+    case IntegratorReason::plant:
+      text += "; the default with a gust and actuators, a delay or sensor errors ([plant], [sensor])";
+      break;
     case IntegratorReason::non_stiff:
     case IntegratorReason::stiff:
       text +=
@@ -128,7 +130,20 @@ std::string describe(const PlantSpec& spec) {
       }
     }
   }
-  return text + ", delay " + format_number(p.delay) + " s";
+  text += ", delay " + format_number(p.delay) + " s";
+  const Sensorsd& e = p.sensors;
+  if (!e.ideal()) {
+    const auto vector = [](const Vector3<double>& v) {
+      return "[" + format_number(v(0)) + ", " + format_number(v(1)) + ", " + format_number(v(2)) + "]";
+    };
+    const double deg = Constants<double>::degrees_per_radian();
+    text += "; sensors: bias velocity " + vector(e.velocity_bias) + ", rate " + vector(e.rate_bias) +
+            " rad/s, attitude " + vector(e.attitude_bias * deg) + " deg";
+    if (e.has_noise())
+      text += ", noise rms velocity " + vector(e.velocity_noise) + ", rate " + vector(e.rate_noise) +
+              " rad/s, attitude " + vector(e.attitude_noise * deg) + " deg per sample, seed " + std::to_string(e.seed);
+  }
+  return text;
 }
 
 std::string describe(const ControllerSettings& c, UnitSystem units) {

@@ -20,7 +20,8 @@ namespace nlhinf::cli {
 [[nodiscard]] std::string describe(const DisturbanceSettings& disturbance, UnitSystem units);
 /// "continuous law", or the sampled controller's rate and limits.
 [[nodiscard]] std::string describe(const ControllerSettings& controller, UnitSystem units);
-/// The true vehicle of [plant]: the model or its m_s and ‖I_M‖, the actuators per channel, the delay.
+/// The true vehicle of [plant]: the model or its m_s and ‖I_M‖, the actuators per channel, the
+/// delay, the [sensor] errors.
 [[nodiscard]] std::string describe(const PlantSpec& plant);
 
 /// The metadata lines of the `run` CSV (without "# "), from what the run resolved so far (its
