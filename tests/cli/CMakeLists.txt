@@ -86,7 +86,7 @@ nlhinf_cli_test("--set without '=' is a usage error (exit 2)"
 # ---- check -----------------------------------------------------------------------------------
 foreach(scenario f16_velocity_body_rate f16_velocity_body_rate_bounds f16_velocity_attitude lynx_hover
                  lynx_hover_velocity_only f16_gust_L1750 f16_far_initial_conditions lynx_hover_gauss_markov
-                 f16_saturation)
+                 f16_saturation f16_gust_monte_carlo)
   nlhinf_cli_test("check accepts the shipped scenario ${scenario}.toml"
     ARGS check ${_scenarios}/${scenario}.toml STDOUT "^ok\n$" STDERR "^$")
 endforeach()
@@ -261,6 +261,10 @@ nlhinf_cli_test("run with actuators and a delay: rk4_hold by default, the plant 
        --set plant.actuator_time_constant=0.0001
   STDOUT "\n# integrator: rk4_hold[^\n]*the default with a gust and actuators, a delay or sensor errors \\(\\[plant\\], \\[sensor\\]\\)"
        "\n# plant: the model, actuators fx: tau = 1e-04 s; fy: tau = 1e-04 s;[^\n]*, delay 2e-04 s\n")
+nlhinf_cli_test("sweep of the shipped Monte Carlo scenario: the drawn keys, the sample, then the usual columns"
+  ARGS sweep ${_scenarios}/f16_gust_monte_carlo.toml --set sweep.samples=2 --set simulation.duration=0.05
+  STDOUT "\n# sweep: 2 points\nplant.inertia_scale,plant.mass_scale,sample,seed,design,c_sigma_bar,"
+         ",bounded\n[0-9.]+,[0-9.]+,1,1,bounds,[^\n]*,ok,[^\n]*,1\n[0-9.]+,[0-9.]+,2,1,bounds,")
 nlhinf_cli_test("run with a plant delay and an exponential integrator is exit 3 naming simulation.method, no file"
   ARGS run ${_scenarios}/lynx_hover_gauss_markov.toml --set plant.delay=0.0002
        --set "simulation.method=\"exponential_rk4_gust\"" -o @WORK@/out.csv EXIT 3
