@@ -322,6 +322,24 @@ TEST_CASE("plant loop: sampled sensor noise is white with its rms, reproducible,
   CHECK(noise_of(SampledPlant(sampled_linear(100), Actuatorsd{}, 0.0, sensors))[123] != draws[123]);
 }
 
+TEST_CASE("plant loop: the saturated sampled controller behind an actuator and a delay never applies more") {
+  // |v_j| <= 100 (saturation), a first-order actuator's output stays within its input's range.
+  SaturationLimits<double> limits;
+  limits.force.setConstant(100);
+  const LinearLoop loop = linear_loop();
+  const SampledLinear sampled(loop, SampledController<Mode1>::create(loop.mode(), limits).value(), 100);
+  const SampledPlant plant(sampled, first_order(0.02), 0.015);
+  // 6 s: at the limit σ_x(0) = 3 ft/s takes 3 s to undo (100 lbf on 100 slug), then e^(−5 t).
+  const auto tr = simulate(plant, initial(plant, kSigma0, Vector3<double>::Zero()), rk4_options(4, 6.0, 0.01, 0));
+  REQUIRE(tr.report.ok());
+  double peak = 0;
+  for (const auto& x : tr.x) peak = std::max(peak, plant.control(x).head<3>().cwiseAbs().maxCoeff());
+  CHECK(peak <= 100);
+  CHECK(peak > 90);  // −Cσ σ(0) = 2500 at the start: the limit is what is applied
+  CHECK(SampledPlant::counts(tr.x.back()).saturated > 0);
+  CHECK(std::abs(tr.x.back()(0)) < 1e-3 * std::abs(kSigma0(0)));  // and it still converges
+}
+
 TEST_CASE("plant loop: exponential_rk4 refuses a plant with actuators or a delay") {
   const LinearPlant plant(linear_loop(), first_order(0.01), 0.0);
   const auto tr = simulate(plant, initial(plant, kSigma0, Vector3<double>::Zero()), etd_options(4, 1.0, 0.01, 0));
