@@ -100,15 +100,21 @@ TEST_CASE("delay history: the Hermite interpolant is exact on cubics and keeps o
     for (int i = 0; i < 10; ++i) p(i) = i - t + (0.3 * i) * t * t;
     return p;
   };
-  for (int k = 0; k <= 100; ++k) h.record(0.013 * k, y(0.013 * k), dy(0.013 * k));
+  sim::DelayHistory<double>::Point newest_y;  // the last record's value, as recorded
+  for (int k = 0; k <= 100; ++k) {
+    newest_y = y(0.013 * k);
+    h.record(0.013 * k, newest_y, dy(0.013 * k));
+  }
   // Queries reach back 2τ from the newest record (1.3): records before 1.1 (but one) are gone.
   CHECK(h.kept() <= std::size_t(2 * 0.1 / 0.013) + 3);
   for (double s : {1.1, 1.1234, 1.2, 1.2999})
     CHECK((h.at(s) - y(s)).cwiseAbs().maxCoeff() <= 1e-13 * y(s).cwiseAbs().maxCoeff());
   // Beyond the newest record: the newest; the same time again replaces it.
-  CHECK((h.at(2.0) - y(1.3)).norm() == 0);
-  h.record(1.3, y(0.0), dy(0.0));
-  CHECK((h.at(1.3) - y(0.0)).norm() == 0);
+  const double newest = 0.013 * 100;  // the time of the last record, as computed there
+  CHECK((h.at(2.0) - newest_y).norm() == 0);
+  const sim::DelayHistory<double>::Point replacement = y(0.0);
+  h.record(newest, replacement, dy(0.0));
+  CHECK((h.at(newest) - replacement).norm() == 0);
   h.clear();
   CHECK(h.empty());
 }
