@@ -339,3 +339,24 @@ TEST_CASE("run: sensor noise needs the sampled controller, and its keys are vali
       compute_run(scenario("[sensor]\nvelocity_noise = [0.1, 0.1, 0.1]\nseed = 4\n", sampled), {}, request);
   CHECK(c.csv != a.csv);
 }
+
+TEST_CASE("plant: actuator_rate_limit needs an actuator on every limited channel, and 0 is no limit") {
+  const std::vector<Diagnostic> d = problems("[plant]\nactuator_rate_limit = 100\n");
+  REQUIRE(d.size() == 1);
+  CHECK(d[0].key == "plant.actuator_rate_limit");
+  CHECK(d[0].message.find("no actuator to limit") != std::string::npos);
+  const Scenario s = scenario(
+      "[plant]\nactuator_time_constant = [0.01, 0.01, 0.01, 0, 0, 0]\nactuator_rate_limit = [50, 50, 50, 0, 0, 0]\n");
+  CHECK(s.plant.plant.actuators.rate_limit(0) == 50);
+  CHECK_FALSE(s.plant.plant.actuators.rate_limited(3));
+  CHECK(problems("[plant]\nactuator_time_constant = 0.01\nactuator_rate_limit = -1\n")[0].key ==
+        "plant.actuator_rate_limit");
+  // The run says it on its plant line.
+  RunRequest request;
+  request.open_loop_twin = false;
+  const RunResult r = compute_run(scenario("[plant]\nactuator_time_constant = [0.01, 0.01, 0.01, 0, 0, "
+                                           "0]\nactuator_rate_limit = [50, 50, 50, 0, 0, 0]\n"),
+                                  {}, request);
+  CHECK(r.csv.find("fx: tau = 0.01 s, rate <= 50/s;") != std::string::npos);
+  CHECK(r.csv.find("l: ideal;") != std::string::npos);
+}

@@ -186,6 +186,44 @@ TEST_CASE("plant loop: a second-order actuator against the 3-state linear system
   CHECK(worst(bdf, f) < 1e-8);
 }
 
+TEST_CASE("plant loop: a rate-limited actuator ramps at its limit (closed form) and never exceeds it") {
+  // First order, τ = 0.02 s, R = 50 lbf/s: the command −Cσ σ(0) = [−1500, 1000, −500] lbf is far
+  // beyond what a ramp reaches in 1 s, so a = −R t sign(σ(0)) and σ(t) = σ(0) − sign(σ(0)) R t²/(2m).
+  Actuatorsd act = first_order(0.02);
+  act.rate_limit.head<3>().setConstant(50);
+  const LinearPlant plant(linear_loop(), act, 0.0);
+  const auto tr = simulate(plant, initial(plant, kSigma0, Vector3<double>::Zero()), rk4_options(4, 1.0, 0.01, 0));
+  REQUIRE(tr.report.ok());
+  double e = 0;
+  for (std::size_t i = 0; i < tr.t.size(); ++i) {
+    const double t = tr.t[i];
+    for (int c = 0; c < 3; ++c) {
+      const double sign = kSigma0(c) > 0 ? 1 : -1;
+      e = std::max(e, std::abs(tr.x[i](c) - (kSigma0(c) - sign * 50 * t * t / (2 * kMass))));
+    }
+  }
+  CHECK(e < 1e-12);  // a held slope: RK4 is exact
+
+  // Second order (ωn = 40 rad/s, ζ = 0.5), R = 2000 lbf/s: |ȧ| <= R at every output, and it settles.
+  Actuatorsd second;
+  second.natural_frequency.setConstant(40);
+  second.damping.setConstant(0.5);
+  second.rate_limit.setConstant(2000);
+  const LinearPlant limited(linear_loop(), second, 0.0);
+  const auto tr2 = simulate(limited, initial(limited, kSigma0, Vector3<double>::Zero()),
+                            cvode_options(sim::Method::bdf, 5.0, 0.01, 0, 1e-9, 1e-12));
+  INFO(tr2.report.message << " at " << tr2.report.time);
+  REQUIRE(tr2.report.ok());
+  double fastest = 0;
+  for (const auto& x : tr2.x) {
+    const auto dx = limited.derivative(x, sim::NoGust<double>::Noise());
+    fastest = std::max(fastest, dx.segment<6>(LinearPlant::actuator_index).cwiseAbs().maxCoeff());
+  }
+  CHECK(fastest <= 2000);
+  CHECK(fastest > 1999);  // the limit is reached: −Cσ σ(0) is 1500 lbf away
+  CHECK(tr2.x.back().head<3>().norm() < 1e-3 * kSigma0.norm());
+}
+
 TEST_CASE("plant loop: the continuous law delayed by tau is the delay equation's series solution") {
   // σ̇(t) = −k σ(t − τ), σ = σ(0) before t = 0: σ(t)/σ(0) = Σ_{n=0}^{⌊t/τ⌋+1} (−k)^n (t − (n−1)τ)^n / n!
   // (method of steps: a polynomial of degree n + 1 on [nτ, (n+1)τ]). kτ = 0.25 < π/2: it settles.

@@ -668,6 +668,21 @@ void validate_plant(Reader& r, Scenario& s, bool vehicle_ok) {
     a.natural_frequency.setZero();  // one of the two was refused (reported): no half-second-order model
     a.damping.setZero();
   }
+  if (read_channels(r, "plant.actuator_rate_limit", a.rate_limit)) {
+    for (int j = 0; j < 6; ++j)
+      if (a.rate_limit(j) == 0) a.rate_limit(j) = std::numeric_limits<double>::infinity();  // 0: no limit
+    for (int j = 0; j < 6; ++j) {
+      if (!a.rate_limited(j) || a.order(j) != ActuatorOrder::ideal) continue;
+      static const char* const channels[6] = {"fx", "fy", "fz", "l", "m", "n"};
+      r.problem("plant.actuator_rate_limit",
+                std::string("channel ") + channels[j] +
+                    " has no actuator to limit (an ideal channel applies its command at once): give "
+                    "plant.actuator_time_constant or plant.actuator_natural_frequency for every rate-limited "
+                    "channel");
+      a.rate_limit.setConstant(std::numeric_limits<double>::infinity());
+      break;
+    }
+  }
   if (const auto d = r.number("plant.delay")) p.plant.delay = *d;
 }
 

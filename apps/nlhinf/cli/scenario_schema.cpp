@@ -47,6 +47,7 @@ const NumberRule kLag{" >= 0", [](double x) { return is_valid_lag(x); }};
 const NumberRule kSensorNoise{" >= 0", [](double x) { return is_valid_sensor_noise(x); }};
 const NumberRule kActuatorFrequency{" > 0", [](double x) { return is_valid_actuator_frequency(x); }};
 const NumberRule kActuatorDamping{" > 0", [](double x) { return is_valid_actuator_damping(x); }};
+const NumberRule kRateLimit{" >= 0", [](double x) { return x >= 0; }};  // 0: none (stored as +inf)
 
 const std::vector<std::string_view> kModes = choice_names<ModeId>();
 const std::vector<std::string_view> kDesigns = choice_names<DesignMethod>();
@@ -84,6 +85,7 @@ std::vector<KeySpec> make_keys() {
     {"plant.actuator_time_constant", K::channels, &kLag, {}, true, false},
     {"plant.actuator_natural_frequency", K::channels, &kActuatorFrequency, {}, true, false},
     {"plant.actuator_damping", K::channels, &kActuatorDamping, {}, true, false},
+    {"plant.actuator_rate_limit", K::channels, &kRateLimit, {}, true, false},
     {"plant.delay", K::number, &kLag, {}, true, false},
 
     {"sensor", K::table, nullptr, {}, false, false},

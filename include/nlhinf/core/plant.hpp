@@ -11,9 +11,13 @@
 ///   ideal          a_j = v_j                                   (τ_j = 0 and ω_j = 0)
 ///   first order    τ_j ȧ_j = v_j − a_j                         (τ_j > 0)
 ///   second order   ä_j = ω_j² (v_j − a_j) − 2 ζ_j ω_j ȧ_j       (ω_j > 0)
-/// each with unit static gain. The delay τ_d shifts the command: v(t) = u(t − τ_d).
+/// each with unit static gain, and optionally a rate limit R_j: |ȧ_j| ≤ R_j (first order: the rate
+/// clamped, ȧ = clamp((v − a)/τ, ±R); second order: the rate state braked to a stop at ±R over the
+/// last 1 % of R, continuously, without winding up; sim/plant_loop.hpp). The delay τ_d shifts the
+/// command: v(t) = u(t − τ_d).
 
 #include <cstdint>
+#include <limits>
 
 #include "nlhinf/core/mass_properties.hpp"
 #include "nlhinf/core/types.hpp"
@@ -42,6 +46,12 @@ template <class Scalar>
   return detail::is_finite(x) && x > Scalar(0);
 }
 
+/// An actuator rate limit (force or moment per second): > 0 (+∞: none).
+template <class Scalar>
+[[nodiscard]] constexpr bool is_valid_rate_limit(Scalar x) noexcept {
+  return !(x != x) && x > Scalar(0);  // NaN refused, +∞ accepted
+}
+
 /// The order of one channel's actuator.
 enum class ActuatorOrder { ideal, first, second };
 
@@ -51,6 +61,7 @@ struct Actuators {
   Vector6<Scalar> time_constant = Vector6<Scalar>::Zero();      ///< τ_j (s), first order when > 0
   Vector6<Scalar> natural_frequency = Vector6<Scalar>::Zero();  ///< ω_j (rad/s), second order when > 0
   Vector6<Scalar> damping = Vector6<Scalar>::Zero();            ///< ζ_j of a second-order channel
+  Vector6<Scalar> rate_limit = Vector6<Scalar>::Constant(std::numeric_limits<Scalar>::infinity());  ///< R_j
 
   /// The order of channel j: second when ω_j > 0, else first when τ_j > 0, else ideal.
   [[nodiscard]] ActuatorOrder order(int j) const noexcept {
@@ -66,10 +77,16 @@ struct Actuators {
   }
   /// Whether every channel applies its command at once.
   [[nodiscard]] bool ideal() const noexcept { return state_count() == 0; }
-  /// Whether every parameter obeys its rule (τ ≥ 0; ω > 0 with ζ > 0, or both 0).
+  /// Whether channel j has a finite rate limit.
+  [[nodiscard]] bool rate_limited(int j) const noexcept {
+    return rate_limit(j) < std::numeric_limits<Scalar>::infinity();
+  }
+  /// Whether every parameter obeys its rule (τ ≥ 0; ω > 0 with ζ > 0, or both 0; R > 0, finite
+  /// only on a channel with an actuator).
   [[nodiscard]] bool valid() const noexcept {
     for (int j = 0; j < 6; ++j) {
       if (!is_valid_lag(time_constant(j))) return false;
+      if (!is_valid_rate_limit(rate_limit(j)) || (rate_limited(j) && order(j) == ActuatorOrder::ideal)) return false;
       const bool second = natural_frequency(j) != Scalar(0) || damping(j) != Scalar(0);
       if (second && !(is_valid_actuator_frequency(natural_frequency(j)) && is_valid_actuator_damping(damping(j))))
         return false;

@@ -238,19 +238,25 @@ class PlantLoop {
     dx.template head<inner_size>() = inner_.derivative_with_command(inner_state(x), n, applied(x, v));
     for (int j = 0; j < 6; ++j) {
       const Scalar a = x(actuator_index + j), rate = x(actuator_rate_index + j);
+      const Scalar limit = actuators_.rate_limit(j);  // +∞ without a rate limit
       switch (order_[j]) {
         case ActuatorOrder::ideal:
           dx(actuator_index + j) = Scalar(0);
           dx(actuator_rate_index + j) = Scalar(0);
           break;
-        case ActuatorOrder::first:  // τ ȧ = v − a
-          dx(actuator_index + j) = (v(j) - a) * inverse_time_constant_[j];
+        case ActuatorOrder::first:  // τ ȧ = v − a, |ȧ| ≤ R
+          dx(actuator_index + j) = clamp((v(j) - a) * inverse_time_constant_[j], limit);
           dx(actuator_rate_index + j) = Scalar(0);
           break;
-        case ActuatorOrder::second:  // ä = ω²(v − a) − 2ζω ȧ
-          dx(actuator_index + j) = rate;
-          dx(actuator_rate_index + j) = frequency_squared_[j] * (v(j) - a) - two_zeta_frequency_[j] * rate;
+        case ActuatorOrder::second: {  // ä = ω²(v − a) − 2ζω ȧ, |ȧ| ≤ R
+          Scalar acceleration = frequency_squared_[j] * (v(j) - a) - two_zeta_frequency_[j] * rate;
+          // The rate stops at the limit without winding up: pushed outward, it is braked over the
+          // last 1 % of R down to zero at R (a hard stop would make the right-hand side jump).
+          if (acceleration * rate > Scalar(0)) acceleration *= Scalar(1) - brake(rate, limit);
+          dx(actuator_index + j) = clamp(rate, limit);
+          dx(actuator_rate_index + j) = acceleration;
           break;
+        }
       }
     }
     dx(clock_index) = Scalar(1);
@@ -294,6 +300,18 @@ class PlantLoop {
     for (int j = 0; j < 6; ++j)
       if (order_[j] != ActuatorOrder::ideal) a(j) = x(actuator_index + j);
     return a;
+  }
+  /// 0 for |r| ≤ 0.99 R, rising linearly to 1 at |r| = R (and beyond); 0 without a limit.
+  [[nodiscard]] static Scalar brake(Scalar r, Scalar limit) noexcept {
+    using std::abs;
+    const Scalar start = Scalar(0.99) * limit;
+    if (!(abs(r) > start)) return Scalar(0);
+    const Scalar b = (abs(r) - start) / (limit - start);
+    return b > Scalar(1) ? Scalar(1) : b;
+  }
+  /// x limited to [−limit, limit].
+  [[nodiscard]] static Scalar clamp(Scalar x, Scalar limit) noexcept {
+    return x > limit ? limit : x < -limit ? -limit : x;
   }
   /// [σ; ω; q] of a state or of its derivative.
   [[nodiscard]] static typename History::Point law_inputs(const State& x) noexcept {

@@ -128,6 +128,7 @@ std::string describe(const PlantSpec& spec) {
                   " rad/s, zeta = " + format_number(p.actuators.damping(j));
           break;
       }
+      if (p.actuators.rate_limited(j)) text += ", rate <= " + format_number(p.actuators.rate_limit(j)) + "/s";
     }
   }
   text += ", delay " + format_number(p.delay) + " s";
