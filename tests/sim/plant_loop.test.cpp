@@ -76,6 +76,16 @@ double worst(const Trajectory<Loop>& tr, F&& f) {
   return e;
 }
 
+/// Simulates `loop` from x0 under `o`: it must finish, its σ_x/σ_x(0) within `tolerance` of f(t).
+template <class Loop, class F>
+void check_closed_form(const Loop& loop, const typename Loop::State& x0, const sim::SimulationOptions& o, F&& f,
+                       double tolerance) {
+  INFO(sim::name_of(o.method));
+  const auto tr = simulate(loop, x0, o);
+  REQUIRE(tr.report.ok());
+  CHECK(worst(tr, f) < tolerance);
+}
+
 /// exp(A t) x0 of a small linear system, by its eigenvectors (distinct eigenvalues).
 Eigen::VectorXd linear_response(const Eigen::MatrixXd& a, const Eigen::VectorXd& x0, double t) {
   const Eigen::EigenSolver<Eigen::MatrixXd> e(a);
@@ -157,12 +167,8 @@ TEST_CASE("plant loop: a first-order actuator makes each force channel tau s^2 +
   const auto x0 = initial(plant, kSigma0, Vector3<double>::Zero());
   // BDF at rtol 1e-10: 1e-8 is a margin of 100 on its global error; RK4 at h = 1.25 ms (h/τ = 1/16):
   // error ~ (h r2)^4 / 120 per unit of time, ~2e-7 over 1 s.
-  const auto bdf = simulate(plant, x0, cvode_options(sim::Method::bdf, 1.0, 0.01, 0, 1e-10, 1e-12));
-  REQUIRE(bdf.report.ok());
-  CHECK(worst(bdf, f) < 1e-8);
-  const auto rk = simulate(plant, x0, rk4_options(8, 1.0, 0.01, 0));
-  REQUIRE(rk.report.ok());
-  CHECK(worst(rk, f) < 1e-6);
+  check_closed_form(plant, x0, cvode_options(sim::Method::bdf, 1.0, 0.01, 0, 1e-10, 1e-12), f, 1e-8);
+  check_closed_form(plant, x0, rk4_options(8, 1.0, 0.01, 0), f, 1e-6);
   // The applied force is the actuator's state, not the command: 0 at t = 0.
   CHECK(plant.control(x0).norm() == 0);
   CHECK(plant.command(x0).head<3>().isApprox(-kCSigma * kSigma0, 1e-15));
@@ -180,10 +186,8 @@ TEST_CASE("plant loop: a second-order actuator against the 3-state linear system
   Eigen::VectorXd z0(3);
   z0 << 1, 0, 0;
   const auto f = [&](double t) { return linear_response(a, z0, t)(0); };
-  const auto bdf = simulate(plant, initial(plant, kSigma0, Vector3<double>::Zero()),
-                            cvode_options(sim::Method::bdf, 1.0, 0.01, 0, 1e-10, 1e-12));
-  REQUIRE(bdf.report.ok());
-  CHECK(worst(bdf, f) < 1e-8);
+  check_closed_form(plant, initial(plant, kSigma0, Vector3<double>::Zero()),
+                    cvode_options(sim::Method::bdf, 1.0, 0.01, 0, 1e-10, 1e-12), f, 1e-8);
 }
 
 TEST_CASE("plant loop: a rate-limited actuator ramps at its limit (closed form) and never exceeds it") {
@@ -245,17 +249,11 @@ TEST_CASE("plant loop: the continuous law delayed by tau is the delay equation's
   // Before the delay has passed the law still applies the command of x(0).
   CHECK(plant.control(x0).head<3>().isApprox(-kCSigma * kSigma0, 1e-15));
   // BDF at rtol 1e-10 (its steps, and the history's, a few ms: Hermite error ~1e-12).
-  const auto bdf = simulate(plant, x0, cvode_options(sim::Method::bdf, 1.0, 0.01, 0, 1e-10, 1e-12));
-  REQUIRE(bdf.report.ok());
-  CHECK(worst(bdf, f) < 1e-8);
-  const auto adams = simulate(plant, x0, cvode_options(sim::Method::adams, 1.0, 0.01, 0, 1e-10, 1e-12));
-  REQUIRE(adams.report.ok());
-  CHECK(worst(adams, f) < 1e-8);
-  // RK4 with 1 substep per 10 ms output, made 1 per τ at most: the solution is a polynomial of
-  // degree ≤ 21 in each piece, RK4's error O(h^4): 1e-6 at h = 5 ms... it is given h = 2.5 ms.
-  const auto rk = simulate(plant, x0, rk4_options(4, 1.0, 0.01, 0));
-  REQUIRE(rk.report.ok());
-  CHECK(worst(rk, f) < 1e-6);
+  check_closed_form(plant, x0, cvode_options(sim::Method::bdf, 1.0, 0.01, 0, 1e-10, 1e-12), f, 1e-8);
+  check_closed_form(plant, x0, cvode_options(sim::Method::adams, 1.0, 0.01, 0, 1e-10, 1e-12), f, 1e-8);
+  // RK4 at h = 2.5 ms (4 substeps per 10 ms output; τ = 50 ms asks no more): its O(h^4) error on the
+  // smooth pieces of the solution is below 1e-6.
+  check_closed_form(plant, x0, rk4_options(4, 1.0, 0.01, 0), f, 1e-6);
   // The step limit is what makes it work: the effective options say so.
   const sim::SimulationOptions e =
       sim::effective_options(plant, cvode_options(sim::Method::bdf, 1, 0.01, 0, 1e-8, 1e-10));

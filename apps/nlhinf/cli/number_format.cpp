@@ -41,4 +41,8 @@ std::string format_number(std::int64_t x) {
 
 std::string format_optional(const std::optional<double>& x) { return x ? format_number(*x) : std::string(); }
 
+std::string format_vector(const Vector3<double>& v) {
+  return "[" + format_number(v(0)) + ", " + format_number(v(1)) + ", " + format_number(v(2)) + "]";
+}
+
 }  // namespace nlhinf::cli

@@ -7,6 +7,8 @@
 #include <optional>
 #include <string>
 
+#include <nlhinf/core/types.hpp>
+
 namespace nlhinf::cli {
 
 /// Shortest round-trip form of x (std::to_chars without a format or precision): the fewest
@@ -16,6 +18,9 @@ namespace nlhinf::cli {
 
 /// An integer in decimal.
 [[nodiscard]] std::string format_number(std::int64_t x);
+
+/// A 3-vector as `[x, y, z]`, each number as format_number prints it.
+[[nodiscard]] std::string format_vector(const Vector3<double>& v);
 
 /// Appends the shortest round-trip form of x to `out` without a temporary string. As
 /// format_number, except that −0 prints as `0`.

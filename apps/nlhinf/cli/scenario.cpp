@@ -188,10 +188,6 @@ std::string mismatch(const KeySpec& spec, const toml::node& n) {
   return "expected " + describe_expected(spec) + " (got " + describe_node(n) + ")";
 }
 
-std::string format_vector(const Vector3<double>& v) {
-  return "[" + format_number(v(0)) + ", " + format_number(v(1)) + ", " + format_number(v(2)) + "]";
-}
-
 // ---- typed reading of one node (empty string = fine) ---------------------------------------
 
 /// A finite number (integers accepted) within the spec's range.
@@ -673,9 +669,8 @@ void validate_plant(Reader& r, Scenario& s, bool vehicle_ok) {
       if (a.rate_limit(j) == 0) a.rate_limit(j) = std::numeric_limits<double>::infinity();  // 0: no limit
     for (int j = 0; j < 6; ++j) {
       if (!a.rate_limited(j) || a.order(j) != ActuatorOrder::ideal) continue;
-      static const char* const channels[6] = {"fx", "fy", "fz", "l", "m", "n"};
       r.problem("plant.actuator_rate_limit",
-                std::string("channel ") + channels[j] +
+                std::string("channel ") + control_channel_name(j) +
                     " has no actuator to limit (an ideal channel applies its command at once): give "
                     "plant.actuator_time_constant or plant.actuator_natural_frequency for every rate-limited "
                     "channel");

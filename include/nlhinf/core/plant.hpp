@@ -52,6 +52,12 @@ template <class Scalar>
   return !(x != x) && x > Scalar(0);  // NaN refused, +∞ accepted
 }
 
+/// The name of control channel j (0–5) as the CSV files and messages spell it: fx, fy, fz, l, m, n.
+[[nodiscard]] constexpr const char* control_channel_name(int j) noexcept {
+  constexpr const char* names[6] = {"fx", "fy", "fz", "l", "m", "n"};
+  return j >= 0 && j < 6 ? names[j] : "?";
+}
+
 /// The order of one channel's actuator.
 enum class ActuatorOrder { ideal, first, second };
 

@@ -67,34 +67,28 @@ template <class Loop, class Stepper, class NoiseSource, class Sink>
   using State = typename Loop::State;
   SimulationReport report;
   // A sampled loop with a delay: the commands on their way (FIFO), the last one computed.
-  const bool delayed = detail::delay_of(loop) > 0 && detail::is_sampled_loop<Loop>::value;
+  constexpr bool queues_commands = detail::is_plant_loop<Loop>::value && detail::is_sampled_loop<Loop>::value;
+  [[maybe_unused]] const bool delayed = queues_commands && detail::delay_of(loop) > 0;
   std::deque<Vector6<typename Loop::Scalar>> pending;
   Vector6<typename Loop::Scalar> last = Vector6<typename Loop::Scalar>::Zero();
-  const auto take_sample = [&](State& y) {
-    if constexpr (detail::is_sampled_loop<Loop>::value) {
-      if constexpr (detail::is_plant_loop<Loop>::value) {
-        if (delayed) {
-          last = loop.sample_command(y, last);
-          pending.push_back(last);
-          return;
-        }
+  const auto take_sample = [&]([[maybe_unused]] State& y) {
+    if constexpr (queues_commands) {
+      if (delayed) {
+        last = loop.sample_command(y, last);
+        pending.push_back(last);
+        return;
       }
-      (void)loop.hold(y);
-    } else {
-      (void)loop;
-      (void)y;
     }
+    if constexpr (detail::is_sampled_loop<Loop>::value) (void)loop.hold(y);
   };
-  const auto arrive = [&](State& y) {
-    if constexpr (detail::is_plant_loop<Loop>::value && detail::is_sampled_loop<Loop>::value) {
+  // The oldest command on its way becomes the held one (and, when it arrives, leaves the queue).
+  const auto apply_oldest = [&]([[maybe_unused]] State& y, [[maybe_unused]] bool arrived) {
+    if constexpr (queues_commands) {
       if (pending.empty()) return;
       Loop::apply(y, pending.front());
-      pending.pop_front();
-    } else {
-      (void)y;
+      if (arrived) pending.pop_front();
     }
   };
-  (void)delayed;
   const auto finish = [&](const StepReport& r) {
     report.statistics = [&] {
       SimulationStatistics st = stepper.statistics();
@@ -109,11 +103,7 @@ template <class Loop, class Stepper, class NoiseSource, class Sink>
   };
   if (schedule.sample_at_start()) {
     take_sample(x);
-    // Before the first arrival the plant applies the command of x(0) (sim/plant_loop.hpp).
-    if (delayed && !pending.empty()) {
-      if constexpr (detail::is_plant_loop<Loop>::value && detail::is_sampled_loop<Loop>::value)
-        Loop::apply(x, pending.front());
-    }
+    apply_oldest(x, false);  // before the first arrival: the command of x(0) (sim/plant_loop.hpp)
   }
   if constexpr (detail::is_plant_loop<Loop>::value) loop.start_history(x);
   sink(0.0, static_cast<const State&>(x));
@@ -127,7 +117,7 @@ template <class Loop, class Stepper, class NoiseSource, class Sink>
     if (!r.ok()) return finish(r);
     ++report.statistics.segments;
     if (s.sample_at_end) take_sample(x);
-    if (s.arrival_at_end) arrive(x);
+    if (s.arrival_at_end) apply_oldest(x, true);
     if (s.output_at_end) sink(schedule.outputs()[s.interior_end], static_cast<const State&>(x));
   }
   return finish(StepReport{IntegrationStatus::ok, schedule.duration(), 0, {}});

@@ -15,8 +15,6 @@
 namespace nlhinf::cli {
 namespace {
 
-constexpr const char* kChannels[6] = {"fx", "fy", "fz", "l", "m", "n"};
-
 /// A margin as the CSV prints it: `inf` / `-inf` where there is none, empty where not applicable.
 std::string field(double x) { return std::isnan(x) ? std::string() : format_number(x); }
 
@@ -65,7 +63,7 @@ MarginsResult compute_margins(const Scenario& s) {
   const analysis::LoopStability<double> stability = analysis::closed_loop_stability(loop);
   result.stable = stability.stable;
   result.spectral_abscissa = stability.spectral_abscissa;
-  for (int c = 0; c < 6; ++c) result.table.add_row(row_of(kChannels[c], analysis::channel_margins(loop, c)));
+  for (int c = 0; c < 6; ++c) result.table.add_row(row_of(control_channel_name(c), analysis::channel_margins(loop, c)));
   result.table.add_row(row_of("all", analysis::all_channel_margins(loop)));
   return result;
 }

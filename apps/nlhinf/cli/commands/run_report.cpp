@@ -12,10 +12,6 @@
 namespace nlhinf::cli {
 namespace {
 
-std::string vector_text(const Vector3<double>& v) {
-  return "[" + format_number(v(0)) + ", " + format_number(v(1)) + ", " + format_number(v(2)) + "]";
-}
-
 /// Six significant digits, "n/a" for NaN.
 std::string short_number(double x) {
   if (std::isnan(x)) return "n/a";
@@ -101,8 +97,8 @@ std::string describe(const DisturbanceSettings& d, UnitSystem units) {
              ", V_t = |Sigma0| = " + format_number(d.airspeed) + " " + u.speed + ", b = " + format_number(d.span) +
              " " + u.length + noise;
     case GustModel::gauss_markov:
-      return "gauss_markov (body-axis force and moment), rms force " + vector_text(d.rms.head<3>()) + " " + u.force +
-             ", rms moment " + vector_text(d.rms.tail<3>()) + " " + u.moment + ", correlation time " +
+      return "gauss_markov (body-axis force and moment), rms force " + format_vector(d.rms.head<3>()) + " " + u.force +
+             ", rms moment " + format_vector(d.rms.tail<3>()) + " " + u.moment + ", correlation time " +
              format_number(d.correlation_time) + " s" + noise;
   }
   return "?";
@@ -116,10 +112,9 @@ std::string describe(const PlantSpec& spec) {
   if (p.actuators.ideal()) {
     text += ", ideal actuators";
   } else {
-    static const char* const channels[6] = {"fx", "fy", "fz", "l", "m", "n"};
     text += ", actuators";
     for (int j = 0; j < 6; ++j) {
-      text += std::string(j == 0 ? " " : "; ") + channels[j] + ": ";
+      text += std::string(j == 0 ? " " : "; ") + control_channel_name(j) + ": ";
       switch (p.actuators.order(j)) {
         case ActuatorOrder::ideal: text += "ideal"; break;
         case ActuatorOrder::first: text += "tau = " + format_number(p.actuators.time_constant(j)) + " s"; break;
@@ -134,15 +129,13 @@ std::string describe(const PlantSpec& spec) {
   text += ", delay " + format_number(p.delay) + " s";
   const Sensorsd& e = p.sensors;
   if (!e.ideal()) {
-    const auto vector = [](const Vector3<double>& v) {
-      return "[" + format_number(v(0)) + ", " + format_number(v(1)) + ", " + format_number(v(2)) + "]";
-    };
     const double deg = Constants<double>::degrees_per_radian();
-    text += "; sensors: bias velocity " + vector(e.velocity_bias) + ", rate " + vector(e.rate_bias) +
-            " rad/s, attitude " + vector(e.attitude_bias * deg) + " deg";
+    text += "; sensors: bias velocity " + format_vector(e.velocity_bias) + ", rate " + format_vector(e.rate_bias) +
+            " rad/s, attitude " + format_vector(e.attitude_bias * deg) + " deg";
     if (e.has_noise())
-      text += ", noise rms velocity " + vector(e.velocity_noise) + ", rate " + vector(e.rate_noise) +
-              " rad/s, attitude " + vector(e.attitude_noise * deg) + " deg per sample, seed " + std::to_string(e.seed);
+      text += ", noise rms velocity " + format_vector(e.velocity_noise) + ", rate " + format_vector(e.rate_noise) +
+              " rad/s, attitude " + format_vector(e.attitude_noise * deg) + " deg per sample, seed " +
+              std::to_string(e.seed);
   }
   return text;
 }
@@ -155,8 +148,8 @@ std::string describe(const ControllerSettings& c, UnitSystem units) {
   const bool force = !(c.limits.force.array() == inf).all(), moment = !(c.limits.moment.array() == inf).all();
   if (!force && !moment) return text + ", no saturation";
   return text +
-         ", saturation |u_sigma| <= " + (force ? vector_text(c.limits.force) + " " + u.force : std::string("none")) +
-         ", |u_omega| <= " + (moment ? vector_text(c.limits.moment) + " " + u.moment : std::string("none"));
+         ", saturation |u_sigma| <= " + (force ? format_vector(c.limits.force) + " " + u.force : std::string("none")) +
+         ", |u_omega| <= " + (moment ? format_vector(c.limits.moment) + " " + u.moment : std::string("none"));
 }
 
 std::vector<std::string> run_metadata(const Scenario& s, const std::vector<std::string>& overrides,
