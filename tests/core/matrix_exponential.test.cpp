@@ -82,6 +82,25 @@ TEST_CASE("matrix_exponential agrees with Eigen's MatrixFunctions (Padé) on ran
   }
 }
 
+TEST_CASE("matrix_exponential and discretize_held_input of dynamic matrices equal the fixed-size results bit for bit") {
+  // The same loops run over the runtime size: identical operations in identical order.
+  test::Random rng(4242);
+  Matrix<double, 9, 9> a;
+  Matrix<double, 9, 3> b;
+  for (int i = 0; i < 81; ++i) a.data()[i] = rng.uniform(-4, 2);
+  for (int i = 0; i < 27; ++i) b.data()[i] = rng.uniform(-1, 1);
+  const Eigen::MatrixXd ad = a, bd = b;
+  CHECK(Eigen::MatrixXd(matrix_exponential(a)) == matrix_exponential(ad));
+  const auto fixed = discretize_held_input(a, b, 0.01);
+  const auto dynamic = discretize_held_input(ad, bd, 0.01);
+  CHECK(Eigen::MatrixXd(fixed.phi) == dynamic.phi);
+  CHECK(Eigen::MatrixXd(fixed.gamma) == dynamic.gamma);
+  Eigen::MatrixXd bad = ad;
+  bad(2, 3) = std::numeric_limits<double>::quiet_NaN();
+  const Eigen::MatrixXd nan = matrix_exponential(bad);
+  CHECK((nan.rows() == 9 && nan.cols() == 9 && nan.array().isNaN().all()));
+}
+
 TEST_CASE("matrix_exponential solves the ODE: e^{A(t+h)} = e^{Ah} e^{At} and d/dt e^{At} = A e^{At}") {
   test::Random rng(31);
   Matrix<double, 6, 6> a;

@@ -452,6 +452,9 @@ void mode_allocates_nothing() {
     NLHINF_CHECK_NO_HEAP(coordinates = Mode::certificate_coordinates(x).squaredNorm());
     NLHINF_CHECK_NO_HEAP(bounds = Mode::gain_bounds(v.body, v.trim, w, gains));
     NLHINF_CHECK_NO_HEAP(scaled = scaled_gain_bounds<Mode>(v.body, v.trim, w, S(1.1)));
+    S floor = -1;
+    NLHINF_CHECK_NO_HEAP(floor = Mode::rate_gain_infimum(v.body, v.trim, w));
+    CHECK(floor >= S(0));
     CHECK(lhs < S(0));
     CHECK(negative);
     CHECK(groups.lambda_max() == Approx(lambda).epsilon(1e-4));

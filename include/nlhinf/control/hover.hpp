@@ -386,6 +386,14 @@ class HoverMode {
     return schur_complement_test<6>(certificate_matrix());
   }
 
+  /// The least rate gain of any certified design at these γ and ρu: 0. With Σ0 = 0 nothing couples
+  /// the loops; the attitude loop's c = (3/2 Cωε + ¼ρω)‖I_M‖ − kCω² < 0 holds for any Cω > 0 as
+  /// Cωε, ρω → 0 (docs/gain-design.md#the-price-of-the-certificate). NaN when γ ≤ ρu.
+  [[nodiscard]] static Scalar rate_gain_infimum(const MassProperties<Scalar>&, const Trim<Scalar>&,
+                                                const DesignWeights<Scalar>& w) noexcept {
+    return w.gamma > w.rho_u ? Scalar(0) : std::numeric_limits<Scalar>::quiet_NaN();
+  }
+
   /// The analytic bounds: Eq. (53), Eq. (43a) (= Eq. 49, first part), Eq. (49) corrected at `at.c_omega_eps`.
   [[nodiscard]] static ControlGains<Scalar> gain_bounds(const MassProperties<Scalar>& body, const Trim<Scalar>&,
                                                         const DesignWeights<Scalar>& w,

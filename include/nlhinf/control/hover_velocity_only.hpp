@@ -5,6 +5,8 @@
 /// on the full 6-DOF state x = [σ; ε; η; ω] (layout of Eq. 35, Σ0 = Ω0 = 0), whose attitude and rate
 /// then move freely (torque-free, Eq. 14 and Eq. 34).
 
+#include <limits>
+
 #include "nlhinf/control/attitude_state.hpp"
 #include "nlhinf/control/hover.hpp"
 #include "nlhinf/control/mode.hpp"
@@ -104,6 +106,12 @@ class HoverVelocityOnlyMode {
   [[nodiscard]] Certificate<Scalar, 3> certificate() const noexcept { return velocity_.certificate(); }
   /// λmax as its one group (the velocity loop's).
   [[nodiscard]] CertificateGroups<Scalar> certificate_groups() const noexcept { return velocity_.certificate_groups(); }
+
+  /// The least rate gain of any certified design: 0, there is no rate loop. NaN when γ ≤ ρu.
+  [[nodiscard]] static Scalar rate_gain_infimum(const MassProperties<Scalar>&, const Trim<Scalar>&,
+                                                const DesignWeights<Scalar>& w) noexcept {
+    return w.gamma > w.rho_u ? Scalar(0) : std::numeric_limits<Scalar>::quiet_NaN();
+  }
 
   /// The analytic bound: Eq. (53) for Cσ (the others are unused: 0).
   [[nodiscard]] static ControlGains<Scalar> gain_bounds(const MassProperties<Scalar>& body, const Trim<Scalar>&,

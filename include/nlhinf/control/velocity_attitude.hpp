@@ -241,6 +241,18 @@ class VelocityAttitudeMode : public ModeData<Scalar> {
     return sqrt(w.bound_factor() * bracket);
   }
 
+  /// The least rate gain of any certified design at these γ and ρu: the infimum of Cω over every
+  /// Cσ, Cωε > 0 and every ρσ, ρω, ρη > 0 with A ≺ 0 (docs/gain-design.md#the-price-of-the-certificate).
+  /// The [σ; ω] block of Eq. (42) is ≺ 0 ⇔ a < 0, c < 0 and ac > b², with k = ½(ρu⁻² − γ⁻²),
+  /// a = ¼ m_s ρσ − kCσ², b = ½ Cσ m_s |Σ0|, c = (3/2 Cωε + ¼ρω)‖I_M‖ − kCω². As ρσ, ρω, Cωε → 0 this
+  /// is kCω² > m_s²|Σ0|²/(4k), and each of them only adds: C* = m_s |Σ0| / (2k). NaN when γ ≤ ρu.
+  [[nodiscard]] static Scalar rate_gain_infimum(const MassProperties<Scalar>& body, const Trim<Scalar>& trim,
+                                                const DesignWeights<Scalar>& w) noexcept {
+    if (!(w.gamma > w.rho_u)) return std::numeric_limits<Scalar>::quiet_NaN();
+    const Scalar k = Scalar(-0.5) * w.hjpdi_coefficient();
+    return body.mass() * trim.velocity.norm() / (Scalar(2) * k);
+  }
+
   /// The analytic bounds: Eq. (43b), Eq. (43a), and Eq. (43c) at `at` (its Cσ and Cωε).
   [[nodiscard]] static ControlGains<Scalar> gain_bounds(const MassProperties<Scalar>& body, const Trim<Scalar>& trim,
                                                         const DesignWeights<Scalar>& w,

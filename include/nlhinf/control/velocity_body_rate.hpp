@@ -195,6 +195,40 @@ class VelocityBodyRateMode : public ModeData<Scalar> {
     return w.bound_factor() * (rate * norm_i + sqrt(rate * rate * norm_i * norm_i + alpha));
   }
 
+  /// The least rate gain of any certified design at these γ and ρu: the infimum of Cω over every
+  /// Cσ > 0 and every ρσ, ρω > 0 with M ≺ 0 (docs/gain-design.md#the-price-of-the-certificate).
+  /// M ≺ 0 ⇔ a < 0 and M22 + M12ᵀM12/|a| ≺ 0 (Eq. 29). With k = ½(ρu⁻² − γ⁻²),
+  /// M12ᵀM12/|a| = ¼Cσ² m_s² S(Σ0)ᵀS(Σ0) / (kCσ² − ¼ m_s ρσ) ⪰ (m_s²/4k) S(Σ0)ᵀS(Σ0), with equality in
+  /// the limit ρσ → 0 whatever Cσ; ¼ρω I_M ≻ 0 only adds. So the certified Cω are those with
+  ///   Q(Cω) = kCω² I3 + ½Cω N − (m_s²/4k) S(Σ0)ᵀS(Σ0) ≻ 0,   N = S(Ω0)I_M + I_M Sᵀ(Ω0),
+  /// an interval (C*, ∞): for each unit w, wᵀQ(C)w is a convex parabola in C that is ≤ 0 at C = 0,
+  /// so it is positive exactly beyond one root. C* by bisection on λmin(Q); with Ω0 = 0 it is
+  /// m_s |Σ0| / (2k) = m_s |Σ0| γ²ρu² / (γ² − ρu²). NaN when γ ≤ ρu.
+  [[nodiscard]] static Scalar rate_gain_infimum(const MassProperties<Scalar>& body, const Trim<Scalar>& trim,
+                                                const DesignWeights<Scalar>& w) noexcept {
+    using std::abs;
+    if (!(w.gamma > w.rho_u)) return std::numeric_limits<Scalar>::quiet_NaN();
+    const Scalar k = Scalar(-0.5) * w.hjpdi_coefficient();
+    const Scalar m = body.mass();
+    const Matrix3<Scalar> s_velocity = cross_product_matrix(trim.velocity);
+    const Matrix3<Scalar> s_rate = cross_product_matrix(trim.body_rate);
+    const Matrix3<Scalar> n = s_rate * body.inertia() + body.inertia() * s_rate.transpose();
+    const Matrix3<Scalar> coupling = (m * m / (Scalar(4) * k)) * (s_velocity.transpose() * s_velocity);
+    const auto least = [&](Scalar c) {
+      const Matrix3<Scalar> q = k * c * c * Matrix3<Scalar>::Identity() + Scalar(0.5) * c * n - coupling;
+      return detail::symmetric_eigen_system(q).values(0);
+    };
+    const Scalar scale = (m * trim.velocity.norm() + n.norm()) / k;  // C* ≤ this (wᵀQw > 0 beyond it)
+    if (!(scale > Scalar(0))) return Scalar(0);                     // Σ0 = 0 and Ω0 = 0: any Cω > 0
+    Scalar lo(0), hi = scale;
+    while (!(least(hi) > Scalar(0)) && hi < std::numeric_limits<Scalar>::max() / Scalar(4)) hi *= Scalar(2);
+    for (int i = 0; i < 200 && hi - lo > Scalar(4) * std::numeric_limits<Scalar>::epsilon() * hi; ++i) {
+      const Scalar mid = Scalar(0.5) * (lo + hi);
+      (least(mid) > Scalar(0) ? hi : lo) = mid;
+    }
+    return hi;
+  }
+
   /// The analytic bounds: Eq. (30a) for Cσ, Eq. (30b) for Cω at `at.c_sigma`; Cωε unused (0).
   [[nodiscard]] static ControlGains<Scalar> gain_bounds(const MassProperties<Scalar>& body, const Trim<Scalar>& trim,
                                                         const DesignWeights<Scalar>& w,

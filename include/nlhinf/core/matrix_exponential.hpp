@@ -1,9 +1,10 @@
 #pragma once
 /// @file
 /// The matrix exponential and its φ-functions, φ0(M) = e^M, φ_{k+1}(M) = Σ_j M^j/(j + k + 1)!, for
-/// small fixed-size matrices: the one implementation behind the exact discretization of the gust
-/// filters (Van Loan, "Computing integrals involving the matrix exponential", IEEE TAC 23(3),
-/// 1978: Γ = Δt φ1(AΔt) B) and the exponential integrators of nlhinf::sim. Allocation-free,
+/// small matrices: the one implementation behind the exact discretization of the gust filters
+/// (Van Loan, "Computing integrals involving the matrix exponential", IEEE TAC 23(3), 1978:
+/// Γ = Δt φ1(AΔt) B), the exponential integrators of nlhinf::sim and the zero-order-hold check of
+/// the designs (design/implementation_limits.hpp, dynamic sizes). Allocation-free for fixed sizes,
 /// noexcept, <Eigen/Core> only, and built from +, −, × and ÷ alone, so the result does not depend
 /// on libm (gust/portable_math.hpp). A setup computation: plain loops, which compile in a fraction
 /// of the time of Eigen's product expressions.
@@ -42,10 +43,11 @@ template <int K, class Scalar, int N>
     out.finite = true;
     return out;
   } else {
+    const int n = static_cast<int>(m.rows());  // N, or the runtime size of a dynamic matrix
     Scalar norm(0);  // ‖M‖₁
-    for (int j = 0; j < N; ++j) {
+    for (int j = 0; j < n; ++j) {
       Scalar column(0);
-      for (int i = 0; i < N; ++i) {
+      for (int i = 0; i < n; ++i) {
         if (!std::isfinite(static_cast<double>(m(i, j)))) return out;
         column += m(i, j) < Scalar(0) ? -m(i, j) : m(i, j);
       }
@@ -57,35 +59,36 @@ template <int K, class Scalar, int N>
       scale *= Scalar(0.5);
       ++s;
     }
-    const auto multiply = [](const Square& a, const Square& b, Square& product) noexcept {
-      for (int i = 0; i < N; ++i)
-        for (int j = 0; j < N; ++j) {
+    const auto multiply = [n](const Square& a, const Square& b, Square& product) noexcept {
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
           Scalar sum(0);
-          for (int k = 0; k < N; ++k) sum += a(i, k) * b(k, j);
+          for (int k = 0; k < n; ++k) sum += a(i, k) * b(k, j);
           product(i, j) = sum;
         }
     };
-    Square y = Square::Zero(), t = Square::Zero();
-    for (int i = 0; i < N; ++i)
-      for (int j = 0; j < N; ++j) y(i, j) = m(i, j) * scale;
+    Square y = Square::Zero(n, n), t = Square::Zero(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) y(i, j) = m(i, j) * scale;
     std::array<Scalar, K + 1> factorial{};  // k!
     factorial[0] = Scalar(1);
     for (int k = 1; k <= K; ++k) factorial[k] = factorial[k - 1] * Scalar(k);
     std::array<Square, K + 1>& phi = out.at_full;  // φ_k(Y), doubled in place
+    for (Square& f : phi) f = Square::Zero(n, n);  // sizes the dynamic case
     constexpr int degree = 18;
     // φ_K(Y) = (1/K!) (I + Y/(K + 1) (I + Y/(K + 2) (… (I + Y/(K + degree))))).
-    phi[K] = Square::Identity();
+    phi[K] = Square::Identity(n, n);
     for (int j = degree; j >= 1; --j) {
       multiply(y, phi[K], t);
-      for (int i = 0; i < N; ++i)
-        for (int l = 0; l < N; ++l) phi[K](i, l) = (i == l ? Scalar(1) : Scalar(0)) + t(i, l) / Scalar(j + K);
+      for (int i = 0; i < n; ++i)
+        for (int l = 0; l < n; ++l) phi[K](i, l) = (i == l ? Scalar(1) : Scalar(0)) + t(i, l) / Scalar(j + K);
     }
-    for (int i = 0; i < N; ++i)
-      for (int l = 0; l < N; ++l) phi[K](i, l) /= factorial[K];
+    for (int i = 0; i < n; ++i)
+      for (int l = 0; l < n; ++l) phi[K](i, l) /= factorial[K];
     for (int k = K - 1; k >= 0; --k) {  // φ_k(Y) = I/k! + Y φ_{k+1}(Y)
       multiply(y, phi[k + 1], t);
-      for (int i = 0; i < N; ++i)
-        for (int l = 0; l < N; ++l) phi[k](i, l) = (i == l ? Scalar(1) / factorial[k] : Scalar(0)) + t(i, l);
+      for (int i = 0; i < n; ++i)
+        for (int l = 0; l < n; ++l) phi[k](i, l) = (i == l ? Scalar(1) / factorial[k] : Scalar(0)) + t(i, l);
     }
     std::array<Square, K + 1> old{};
     for (int step = 0; step < s; ++step) {
@@ -94,10 +97,10 @@ template <int K, class Scalar, int N>
       for (int k = K; k >= 0; --k) {
         multiply(old[0], old[k], t);
         for (int j = 1; j <= k; ++j)
-          for (int i = 0; i < N; ++i)
-            for (int l = 0; l < N; ++l) t(i, l) += old[j](i, l) / factorial[k - j];
-        for (int i = 0; i < N; ++i)
-          for (int l = 0; l < N; ++l) phi[k](i, l) = t(i, l) / Scalar(1 << k);
+          for (int i = 0; i < n; ++i)
+            for (int l = 0; l < n; ++l) t(i, l) += old[j](i, l) / factorial[k - j];
+        for (int i = 0; i < n; ++i)
+          for (int l = 0; l < n; ++l) phi[k](i, l) = t(i, l) / Scalar(1 << k);
       }
     }
     out.finite = true;
@@ -105,11 +108,11 @@ template <int K, class Scalar, int N>
   }
 }
 
-/// e^X for a fixed-size square X (φ0 of phi_functions); a matrix of NaN when X is not finite.
+/// e^X for a square X (φ0 of phi_functions); a matrix of NaN when X is not finite.
 template <class Scalar, int N>
 [[nodiscard]] Matrix<Scalar, N, N> matrix_exponential(const Matrix<Scalar, N, N>& x) noexcept {
   const PhiFunctions<Scalar, N, 0> phi = phi_functions<0>(x);
-  if (!phi.finite) return Matrix<Scalar, N, N>::Constant(std::numeric_limits<Scalar>::quiet_NaN());
+  if (!phi.finite) return Matrix<Scalar, N, N>::Constant(x.rows(), x.cols(), std::numeric_limits<Scalar>::quiet_NaN());
   return phi.at_full[0];
 }
 
@@ -130,8 +133,8 @@ template <class Scalar, int N, int M>
   const PhiFunctions<Scalar, N, 1> phi = phi_functions<1>(Matrix<Scalar, N, N>(a * sample_time));
   HeldInputDiscretization<Scalar, N, M> d;
   if (!phi.finite) {
-    d.phi.setConstant(std::numeric_limits<Scalar>::quiet_NaN());
-    d.gamma.setConstant(std::numeric_limits<Scalar>::quiet_NaN());
+    d.phi.setConstant(a.rows(), a.cols(), std::numeric_limits<Scalar>::quiet_NaN());
+    d.gamma.setConstant(b.rows(), b.cols(), std::numeric_limits<Scalar>::quiet_NaN());
     return d;
   }
   d.phi = phi.at_full[0];
