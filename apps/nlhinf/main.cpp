@@ -86,7 +86,7 @@ int run(int argc, char** argv) {
   CLI::App* check = app.add_subcommand(
       "check", "Validate a scenario (and every point of its [sweep]); prints \"ok\" or every problem");
   add_scenario_options(*check, options, false);
-  check->callback([&] { nlhinf::cli::run_check(options); });
+  check->callback([&] { nlhinf::cli::run_check(options, std::cerr); });
 
   CLI::App* design = app.add_subcommand(
       "design", "The gains: one CSV row (mode, weights, gains, analytic bounds, lambda_max, J, feasible)");

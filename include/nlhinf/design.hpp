@@ -4,7 +4,8 @@
 /// never throws; not part of the real-time core, so not in nlhinf.hpp): the three solutions —
 /// design_bounds (matrix inequality, Eqs. 30/43/49/53), design_min_energy and
 /// design_max_convergence — for every mode, certified by certify(); what the certificate costs in
-/// bandwidth (certified_bandwidth_limit) and the implementation limits a design must meet. See
+/// bandwidth (certified_bandwidth_limit), the implementation limits a design must meet and the
+/// designs under them (design_min_gamma, design_max_performance). See
 /// docs/gain-design.md.
 
 #include "nlhinf/design/bandwidth_limit.hpp"
@@ -16,3 +17,4 @@
 #include "nlhinf/design/min_energy.hpp"
 #include "nlhinf/design/problem.hpp"
 #include "nlhinf/design/result.hpp"
+#include "nlhinf/design/within_limits.hpp"

@@ -785,6 +785,8 @@ void validate_controller(Reader& r, Scenario& s, bool trim_ok) {
   c.margin = r.number("controller.margin");
   c.beta = r.number("controller.beta");
   c.energy = r.number("controller.energy");
+  c.min_delay_margin = r.number("controller.min_delay_margin");
+  c.max_crossover = r.number("controller.max_crossover");
   c.sample_rate = r.number("controller.sample_rate");
   c.force_limit_given = r.vector3("controller.limits.force", c.limits.force);
   c.moment_limit_given = r.vector3("controller.limits.moment", c.limits.moment);
@@ -813,10 +815,11 @@ void validate_controller(Reader& r, Scenario& s, bool trim_ok) {
 
   // The sampled-data controller (docs/embedding.md).
   if (!has_gains) {
-    for (const char* key : {"controller.sample_rate", "controller.limits"})
+    for (const char* key :
+         {"controller.sample_rate", "controller.limits", "controller.min_delay_margin", "controller.max_crossover"})
       if (r.present(key))
         r.problem(key, "controller.mode = \"" + mode_name +
-                           "\" has no control law to sample or saturate (u = 0): remove " + std::string(key) +
+                           "\" has no control law to sample, saturate or limit (u = 0): remove " + std::string(key) +
                            " or choose a mode");
   } else if (r.present("controller.limits") && !r.present("controller.sample_rate")) {
     r.problem("controller.limits",

@@ -85,6 +85,9 @@ struct ControllerSpec {
   GainUnits gains = GainUnits::normalized;
   std::optional<double> c_sigma, c_omega, c_omega_eps;  ///< in the units of `gains`
   std::optional<double> margin, beta, energy;
+  /// Implementation limits every design must meet (docs/gain-design.md#designs-under-implementation-limits):
+  /// every loop-at-a-time delay margin ≥ min_delay_margin (s), every crossover ≤ max_crossover (rad/s).
+  std::optional<double> min_delay_margin, max_crossover;
   /// Sampled-data controller (control/sampled_controller.hpp): the rate f_s (Hz) of the
   /// zero-order hold; absent = the continuous law. Limits per axis, physical units; +infinity
   /// where not given.

@@ -31,6 +31,8 @@ const NumberRule kMargin{" > 1", [](double x) { return is_valid_margin(x); }};
 // The tool asks β < 0 (λmax ≤ β must certify λmax < 0); the library takes any β (infeasible when β ≥ 0).
 const NumberRule kBeta{" < 0", [](double x) { return x < 0; }};
 const NumberRule kEnergy{" > 0", [](double x) { return is_valid_energy(x); }};
+const NumberRule kDelayMargin{" > 0", [](double x) { return sim::is_positive_time(x); }};
+const NumberRule kCrossover{" > 0", [](double x) { return x > 0; }};
 const NumberRule kSampleRate{" > 0", [](double x) { return sim::is_valid_sample_rate(x); }};
 const NumberRule kLimit{" > 0", [](double x) { return validate_limit(x) == Status::ok; }};
 const NumberRule kScaleLength{" > 0", [](double x) { return validate_scale_length(x) == Status::ok; }};
@@ -117,6 +119,8 @@ std::vector<KeySpec> make_keys() {
     {"controller.margin", K::number, &kMargin, {}, true, false},
     {"controller.beta", K::number, &kBeta, {}, true, false},
     {"controller.energy", K::number, &kEnergy, {}, true, false},
+    {"controller.min_delay_margin", K::number, &kDelayMargin, {}, true, false},
+    {"controller.max_crossover", K::number, &kCrossover, {}, true, false},
     {"controller.sample_rate", K::number, &kSampleRate, {}, false, false},
     {"controller.limits", K::table, nullptr, {}, false, false},
     {"controller.limits.force", K::vector3, &kLimit, {}, false, false},

@@ -113,13 +113,23 @@ struct LoopTiming {
   double hold_spectral_radius = std::numeric_limits<double>::quiet_NaN();  ///< sampled only
 };
 
-/// The timing of `loop`; the hold's spectral radius when `sample_rate_hz` > 0.
-[[nodiscard]] inline LoopTiming loop_timing(const analysis::LinearLoop<double>& loop, double sample_rate_hz = 0) {
+/// The plant-input channels a timing looks at: all six, or one group of them.
+enum class ChannelGroup { all, forces, moments };
+
+/// The timing of `loop` over the channels of `group`; the hold's spectral radius when
+/// `sample_rate_hz` > 0. Stable: A + BK Hurwitz and, with a delay, the delay below the
+/// all-channel delay margin (analysis::closed_loop_stability).
+[[nodiscard]] inline LoopTiming loop_timing(const analysis::LinearLoop<double>& loop, double sample_rate_hz = 0,
+                                            ChannelGroup group = ChannelGroup::all,
+                                            const analysis::MarginOptions<double>& options = {}) {
   LoopTiming t;
   if (!loop.valid()) return t;
-  t.stable = analysis::closed_loop_stable(loop);
-  for (int c = 0; c < analysis::loop_channels; ++c) {
-    const analysis::LoopMargins<double> m = analysis::channel_margins(loop, c);
+  t.stable = loop.delay > 0 ? analysis::closed_loop_stable(loop, options)
+                            : analysis::spectral_abscissa(loop) < 0;
+  const int first = group == ChannelGroup::moments ? 3 : 0;
+  const int last = group == ChannelGroup::forces ? 3 : analysis::loop_channels;
+  for (int c = first; c < last; ++c) {
+    const analysis::LoopMargins<double> m = analysis::channel_margins(loop, c, options);
     if (!std::isnan(t.delay_margin_s) && !(m.delay_margin_s >= t.delay_margin_s)) {  // smaller, or NaN (then kept)
       t.delay_margin_s = m.delay_margin_s;
       t.delay_channel = c;

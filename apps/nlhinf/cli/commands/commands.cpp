@@ -35,18 +35,27 @@ std::vector<Override> parsed_overrides(const CommandOptions& options) {
   return overrides;
 }
 
-void run_check(const CommandOptions& options) {
+void run_check(const CommandOptions& options, std::ostream& warnings) {
   const std::vector<Override> overrides = parsed_overrides(options);
   const Scenario scenario = load_scenario(options.scenario, overrides);
   // What `sweep` would refuse, refused here too: every point of the [sweep] table.
   if (scenario.sweep) (void)load_sweep_points(options.scenario, overrides, scenario);
   write_output("-", "ok\n");
+  if (scenario.controller.sample_rate && has_certificate(scenario.controller.mode)) {
+    const std::string warning = sample_rate_warning(scenario, certificate_price(scenario));
+    if (!warning.empty()) warnings << "warning: " << warning << '\n';
+  }
 }
 
 void run_design(const CommandOptions& options, std::ostream& warnings) {
   const Scenario scenario = load(options);
-  const DesignRow row = compute_design(scenario);
+  DesignRow row = compute_design(scenario);
+  if (!row.timing) time_design(scenario, row);
   write_table(options, scenario.units, design_table(row));
+  if (row.limit) {
+    const std::string rate = sample_rate_warning(scenario, *row.limit);
+    if (!rate.empty()) warnings << "warning: " << rate << '\n';
+  }
   const std::string warning = design_warning(row);
   if (!warning.empty()) warnings << "warning: " << warning << '\n';
 }

@@ -22,8 +22,9 @@ struct CommandOptions {
 /// The --set texts of `options`, parsed (Error(usage) for one without '=').
 [[nodiscard]] std::vector<Override> parsed_overrides(const CommandOptions& options);
 
-/// `nlhinf check`: validate only; prints "ok" on standard output.
-void run_check(const CommandOptions& options);
+/// `nlhinf check`: validate only; prints "ok" on standard output. Warns on `warnings` when
+/// controller.sample_rate cannot hold any certified design of the scenario's mode.
+void run_check(const CommandOptions& options, std::ostream& warnings);
 
 /// `nlhinf design`: the `design` CSV (header + one row). Warnings go to `warnings`.
 void run_design(const CommandOptions& options, std::ostream& warnings);

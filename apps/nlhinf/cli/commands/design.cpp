@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include <nlhinf/control/modes.hpp>
 #include <nlhinf/core/normalization.hpp>
@@ -16,6 +17,13 @@ namespace {
 /// problem of the scenario's mode.
 DesignProblem problem_of(const Scenario& s, const MassPropertiesd& body, const Trim<double>& trim) {
   return DesignProblem{s.controller.mode, body, trim, s.controller.weights};
+}
+
+/// Whether the scenario's design certifies the normalized problem: the optimizing designs always
+/// do, the others in the units `controller.gains` names.
+bool designs_in_normalized_units(const ControllerSpec& c) {
+  return c.gains == GainUnits::normalized || c.design == DesignMethod::min_energy ||
+         c.design == DesignMethod::max_convergence;
 }
 
 /// λmax of the mode's certificate; the scenario was validated, so a refusal is a bug.
@@ -137,8 +145,107 @@ const std::vector<std::string>& design_columns() {
       "mode",       "design",         "gamma",       "rho_sigma",         "rho_omega",         "rho_eta",
       "rho_u",      "c_sigma_bar",    "c_omega_bar", "c_omega_eps_bar",   "c_eta_bar",         "c_sigma",
       "c_omega",    "c_omega_eps",    "c_eta",       "bound_c_sigma_bar", "bound_c_omega_bar", "bound_c_omega_eps_bar",
-      "lambda_max", "lambda_max_bar", "J",           "feasible"};
+      "lambda_max", "lambda_max_bar", "J",           "feasible",
+      // The design's loop and the price of the certificate (docs/gain-design.md).
+      "delay_margin_s", "crossover_rad_s", "limits_met", "max_certified_delay_margin_s",
+      "min_certified_crossover_rad_s", "min_certified_sample_rate_hz", "min_certified_c_omega_bar",
+      "min_certified_c_omega"};
   return columns;
+}
+
+ImplementationLimits limits_of(const Scenario& s) {
+  ImplementationLimits l;
+  const ControllerSpec& c = s.controller;
+  l.min_delay_margin_s = c.min_delay_margin.value_or(0.0);
+  l.max_crossover_rad_s = c.max_crossover.value_or(std::numeric_limits<double>::infinity());
+  l.sample_rate_hz = c.sample_rate.value_or(0.0);
+  return l;
+}
+
+CertifiedBandwidthLimit certificate_price(const Scenario& s) {
+  const ControllerSpec& c = s.controller;
+  if (!has_certificate(c.mode)) return {};
+  const Normalizationd& n = s.normalization;
+  const bool normalized = designs_in_normalized_units(c);
+  const DesignProblem problem = normalized
+                                    ? problem_of(s, n.normalize(s.vehicle.body), n.normalize(s.trim.trim))
+                                    : problem_of(s, s.vehicle.body, s.trim.trim);
+  const ControlGains<double> factors =
+      normalized ? ControlGains<double>{n.gain_sigma(), n.gain_omega(), n.gain_omega_eps()}
+                 : ControlGains<double>{1.0, 1.0, 1.0};
+  const LoopModel model{c.mode, s.vehicle.body, s.trim.trim, c.weights, s.plant.plant};
+  return certified_bandwidth_limit(problem, factors, model, limits_of(s).min_delay_margin_s);
+}
+
+std::string sample_rate_warning(const Scenario& s, const CertifiedBandwidthLimit& limit) {
+  const std::optional<double>& rate = s.controller.sample_rate;
+  if (!rate || !(limit.min_sample_rate_hz > *rate)) return {};
+  const ControllerSpec& c = s.controller;
+  std::string text = located(s, "controller.sample_rate") + "no design certified by " +
+                     mode_info(c.mode).certificate_name + " at gamma = " + format_number(c.weights.gamma) +
+                     ", rho_u = " + format_number(c.weights.rho_u) + " (" +
+                     (designs_in_normalized_units(c) ? "normalized" : "physical") + " units) can be held at " +
+                     format_number(*rate) + " Hz";
+  if (c.min_delay_margin) text += " with controller.min_delay_margin = " + format_number(*c.min_delay_margin) + " s";
+  text += ": it needs " + (std::isfinite(limit.min_sample_rate_hz) ? "at least " + short_number(limit.min_sample_rate_hz) + " Hz"
+                                                                   : std::string("more delay margin than any has")) +
+          " (the certificate's least rate gain gives a crossover of at least " +
+          short_number(limit.min_crossover_rad_s) + " rad/s and a delay margin of at most " +
+          short_number(limit.max_delay_margin_s) + " s, docs/gain-design.md#the-price-of-the-certificate)";
+  return text;
+}
+
+void time_design(const Scenario& s, DesignRow& row) {
+  const ControllerSpec& c = s.controller;
+  const LoopModel model{c.mode, s.vehicle.body, s.trim.trim, c.weights, s.plant.plant};
+  const ControlGains<double> phys{row.c_sigma.value_or(0), row.c_omega.value_or(0), row.c_omega_eps.value_or(0)};
+  row.limits = limits_of(s);
+  const LoopTiming t = loop_timing(linear_loop(model, phys), row.limits.sample_rate_hz);
+  row.timing = t;
+  const CertifiedBandwidthLimit limit = certificate_price(s);
+  row.limit = limit;
+  if (std::isfinite(limit.rate_gain)) {
+    const double g = s.normalization.gain_omega();
+    const bool normalized = designs_in_normalized_units(c);
+    row.limit_c_omega_bar = normalized ? limit.rate_gain : limit.rate_gain / g;
+    row.limit_c_omega = normalized ? limit.rate_gain * g : limit.rate_gain;
+  }
+  row.limit_failures.clear();
+  if (!row.limits.any()) return;
+  const LimitVerdict v = judge(t, row.limits);
+  const std::string certified = " at gamma = " + format_number(c.weights.gamma) + ", rho_u = " +
+                                format_number(c.weights.rho_u) + " (" + mode_info(c.mode).certificate_name + ", " +
+                                (designs_in_normalized_units(c) ? "normalized" : "physical") + " units)";
+  const auto channel = [](int i) { return i >= 0 ? std::string(" (loop ") + control_channel_name(i) + ")" : std::string(); };
+  if (!v.stable)
+    row.limit_failures.push_back(located(s, "controller") +
+                                 "the design's linearized loop is not stable: no margin or limit applies to it");
+  if (v.stable && !v.delay) {
+    const char* key = c.min_delay_margin ? "controller.min_delay_margin" : "controller.sample_rate";
+    std::string need = short_number(row.limits.required_delay_margin_s()) + " s";
+    if (c.min_delay_margin && c.sample_rate)
+      need += " (" + format_number(*c.min_delay_margin) + " s + half a sample at " + format_number(*c.sample_rate) +
+              " Hz)";
+    else if (c.sample_rate)
+      need += " (half a sample at " + format_number(*c.sample_rate) + " Hz)";
+    row.limit_failures.push_back(located(s, key) + "the design's smallest loop-at-a-time delay margin is " +
+                                 short_number(t.delay_margin_s) + " s" + channel(t.delay_channel) + ", below the " +
+                                 need + " the limits ask; no design certified" + certified + " has more than " +
+                                 short_number(limit.max_delay_margin_s) + " s (max_certified_delay_margin_s)");
+  }
+  if (v.stable && !v.crossover)
+    row.limit_failures.push_back(located(s, "controller.max_crossover") + "the design's crossover is " +
+                                 short_number(t.crossover_rad_s) + " rad/s" + channel(t.crossover_channel) +
+                                 ", above controller.max_crossover = " + format_number(*c.max_crossover) +
+                                 " rad/s; every design certified" + certified + " crosses over at " +
+                                 short_number(limit.min_crossover_rad_s) + " rad/s or more (min_certified_crossover_rad_s)");
+  if (v.stable && !v.hold)
+    row.limit_failures.push_back(located(s, "controller.sample_rate") + "a zero-order hold at " +
+                                 format_number(*c.sample_rate) +
+                                 " Hz does not hold the design's loop (spectral radius of its sampled linearization " +
+                                 short_number(t.hold_spectral_radius) + " >= 1); a design certified" + certified +
+                                 " needs " + short_number(limit.min_sample_rate_hz) +
+                                 " Hz or more (min_certified_sample_rate_hz)");
 }
 
 DesignRow compute_design(const Scenario& s) {
@@ -154,8 +261,7 @@ DesignRow compute_design(const Scenario& s) {
   const Normalizationd& n = s.normalization;
   const DesignProblem physical = problem_of(s, s.vehicle.body, s.trim.trim);
   const DesignProblem normalized = problem_of(s, n.normalize(s.vehicle.body), n.normalize(s.trim.trim));
-  const bool optimizing = c.design == DesignMethod::min_energy || c.design == DesignMethod::max_convergence;
-  const bool in_normalized = c.gains == GainUnits::normalized || optimizing;  // optimizing designs are normalized
+  const bool in_normalized = designs_in_normalized_units(c);
   const GainSet use = gains_used_by(c.mode);
 
   ControlGains<double> design_gains;  // in the units of `gains` (normalized for the optimizing designs)
@@ -204,6 +310,7 @@ DesignRow compute_design(const Scenario& s) {
     row.feasible = optimized->feasible;  // λ̄max < 0 and the design's target met
     row.infeasible = std::move(infeasible);
   }
+  if (limits_of(s).any()) time_design(s, row);
   return row;
 }
 
@@ -231,18 +338,36 @@ CsvTable design_table(const DesignRow& r) {
                  format_number(r.lambda_max),
                  format_number(r.lambda_max_bar),
                  format_number(r.J),
-                 r.feasible ? "1" : "0"});
+                 r.feasible ? "1" : "0",
+                 r.timing ? format_number(r.timing->delay_margin_s) : std::string(),
+                 r.timing ? format_number(r.timing->crossover_rad_s) : std::string(),
+                 r.timing && r.limits.any() ? (r.limit_failures.empty() ? "1" : "0") : std::string(),
+                 r.limit ? format_number(r.limit->max_delay_margin_s) : std::string(),
+                 r.limit ? format_number(r.limit->min_crossover_rad_s) : std::string(),
+                 r.limit ? format_number(r.limit->min_sample_rate_hz) : std::string(),
+                 format_optional(r.limit_c_omega_bar),
+                 format_optional(r.limit_c_omega)});
   return table;
 }
 
 std::string design_warning(const DesignRow& r) {
-  if (!r.infeasible.empty()) throw Error(ExitCode::design_infeasible, r.infeasible);
-  if (r.feasible) return {};
-  const bool in_normalized = r.gains == GainUnits::normalized;
-  return std::string("the certificate is not negative definite: ") +
-         (in_normalized ? "lambda_max_bar = " : "lambda_max = ") + format_number(r.lambda_max_design_units()) +
-         " >= 0 (" + mode_info(r.mode).certificate_name + ", " + (in_normalized ? "normalized" : "physical") +
-         " units), so these gains do not guarantee the L2-gain bound gamma (feasible = 0)";
+  if (!r.infeasible.empty()) {
+    std::vector<std::string> lines = r.infeasible;
+    lines.insert(lines.end(), r.limit_failures.begin(), r.limit_failures.end());
+    throw Error(ExitCode::design_infeasible, lines);
+  }
+  if (!r.limit_failures.empty() && r.design != DesignMethod::given)
+    throw Error(ExitCode::design_infeasible, r.limit_failures);
+  std::string out;
+  if (!r.feasible) {
+    const bool in_normalized = r.gains == GainUnits::normalized;
+    out = std::string("the certificate is not negative definite: ") +
+          (in_normalized ? "lambda_max_bar = " : "lambda_max = ") + format_number(r.lambda_max_design_units()) +
+          " >= 0 (" + mode_info(r.mode).certificate_name + ", " + (in_normalized ? "normalized" : "physical") +
+          " units), so these gains do not guarantee the L2-gain bound gamma (feasible = 0)";
+  }
+  for (const std::string& line : r.limit_failures) out += (out.empty() ? "" : "\nwarning: ") + line;
+  return out;
 }
 
 }  // namespace nlhinf::cli

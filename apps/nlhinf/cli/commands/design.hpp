@@ -27,6 +27,8 @@
 #include <nlhinf/control/modes.hpp>
 #include <nlhinf/core/gains.hpp>
 #include <nlhinf/core/weights.hpp>
+#include <nlhinf/design/bandwidth_limit.hpp>
+#include <nlhinf/design/implementation_limits.hpp>
 
 #include "cli/csv.hpp"
 #include "cli/scenario.hpp"
@@ -50,6 +52,17 @@ struct DesignRow {
   /// message (design_warning throws them after the row has been written).
   std::vector<std::string> infeasible;
 
+  /// The design's loop (the one `nlhinf margins` analyses) and what the certificate costs at its
+  /// γ and ρu, in the problem `feasible` refers to (docs/gain-design.md#the-price-of-the-certificate).
+  /// Set by time_design: always for `nlhinf design`, in every command when the scenario sets a limit.
+  std::optional<LoopTiming> timing;
+  std::optional<CertifiedBandwidthLimit> limit;
+  std::optional<double> limit_c_omega_bar, limit_c_omega;  ///< C*, normalized and physical (rate gain used)
+  ImplementationLimits limits;                            ///< those of the scenario
+  /// The limits the design misses, one message line each: exit 4 for a computed design (after
+  /// the row is written), a warning for design = "given" (an analysis) and in `run`.
+  std::vector<std::string> limit_failures;
+
   /// λmax in the units of `gains` (the one `feasible` is decided on).
   [[nodiscard]] double lambda_max_design_units() const noexcept {
     return gains == GainUnits::normalized ? lambda_max_bar : lambda_max;
@@ -58,6 +71,21 @@ struct DesignRow {
 
 /// The column names of the `design` CSV, in order (docs/csv-format.md).
 [[nodiscard]] const std::vector<std::string>& design_columns();
+
+/// The implementation limits of the scenario: controller.min_delay_margin, max_crossover, sample_rate.
+[[nodiscard]] ImplementationLimits limits_of(const Scenario& scenario);
+
+/// What the certificate costs the scenario's mode at its γ and ρu, in the units its design
+/// certifies (normalized for the optimizing designs and for controller.gains = "normalized"),
+/// on the scenario's plant. Modes without gains: a default (no floor) limit.
+[[nodiscard]] CertifiedBandwidthLimit certificate_price(const Scenario& scenario);
+
+/// The warning `check` and `design` print when controller.sample_rate cannot hold any certified
+/// design (naming the rate it would need), or empty.
+[[nodiscard]] std::string sample_rate_warning(const Scenario& scenario, const CertifiedBandwidthLimit& limit);
+
+/// Fills the row's timing, limit and limit_failures (see DesignRow).
+void time_design(const Scenario& scenario, DesignRow& row);
 
 /// Designs (or analyses) the scenario's gains. Throws ScenarioError for open_loop or a
 /// min_energy β ≥ 0 (exit 3), Error(design_infeasible) when no positive finite gain satisfies a
@@ -68,8 +96,9 @@ struct DesignRow {
 /// The header and the one row (no metadata lines).
 [[nodiscard]] CsvTable design_table(const DesignRow& row);
 
-/// The warning printed when the certificate is not negative definite, or empty when it is.
-/// For a row with `infeasible` set it throws Error(design_infeasible) with those lines instead:
+/// The warning printed when the certificate is not negative definite or a given design misses a
+/// limit (lines joined by "\nwarning: "), or empty. For a row with `infeasible` set, or a
+/// computed design that misses a limit, it throws Error(design_infeasible) with those lines instead:
 /// `nlhinf design` calls it after writing the row, which is how exit 4 still delivers the best
 /// point (docs/cli.md: exit 4 = design infeasible).
 [[nodiscard]] std::string design_warning(const DesignRow& row);

@@ -75,6 +75,8 @@ RunResult compute_run(const Scenario& s, const std::vector<std::string>& overrid
       result.warnings.push_back(
           "the gains do not satisfy the certificate (lambda_max_bar = " + format_number(row.lambda_max_bar) +
           " >= 0): the L2-gain bound gamma is not guaranteed for this run");
+    for (const std::string& line : row.limit_failures)
+      result.warnings.push_back("the design misses an implementation limit: " + line);
     gains = ControlGains<double>{row.c_sigma.value_or(0), row.c_omega.value_or(0), row.c_omega_eps.value_or(0)};
   }
   static constexpr void (*parts[])(Context&, const ControlGains<double>&) = {&run_part<0>, &run_part<1>, &run_part<2>,
