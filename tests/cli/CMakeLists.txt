@@ -67,7 +67,7 @@ function(nlhinf_cli_test name)
            COMMAND ${CMAKE_COMMAND} -DCASE=${case_file} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
 endfunction()
 
-set(_design_header "mode,design,gamma,rho_sigma,rho_omega,rho_eta,rho_u,c_sigma_bar,c_omega_bar,c_omega_eps_bar,c_eta_bar,c_sigma,c_omega,c_omega_eps,c_eta,bound_c_sigma_bar,bound_c_omega_bar,bound_c_omega_eps_bar,lambda_max,lambda_max_bar,J,feasible")
+set(_design_header "mode,design,gamma,rho_sigma,rho_omega,rho_eta,rho_u,c_sigma_bar,c_omega_bar,c_omega_eps_bar,c_eta_bar,c_sigma,c_omega,c_omega_eps,c_eta,bound_c_sigma_bar,bound_c_omega_bar,bound_c_omega_eps_bar,lambda_max,lambda_max_bar,J,feasible,delay_margin_s,crossover_rad_s,limits_met,max_certified_delay_margin_s,min_certified_crossover_rad_s,min_certified_sample_rate_hz,min_certified_c_omega_bar,min_certified_c_omega,weight_scale")
 set(_position ":[0-9]+:[0-9]+: ")
 
 # ---- command line ----------------------------------------------------------------------------
@@ -264,7 +264,7 @@ nlhinf_cli_test("run with actuators and a delay: rk4_hold by default, the plant 
 nlhinf_cli_test("sweep of the shipped Monte Carlo scenario: the drawn keys, the sample, then the usual columns"
   ARGS sweep ${_scenarios}/f16_gust_monte_carlo.toml --set sweep.samples=2 --set simulation.duration=0.05
   STDOUT "\n# sweep: 2 points\nplant.inertia_scale,plant.mass_scale,sample,seed,design,c_sigma_bar,"
-         ",bounded\n[0-9.]+,[0-9.]+,1,1,bounds,[^\n]*,ok,[^\n]*,1\n[0-9.]+,[0-9.]+,2,1,bounds,")
+         ",bounded,dissipation_margin\n[0-9.]+,[0-9.]+,1,1,bounds,[^\n]*,ok,[^\n]*,1,[0-9.e-]+\n[0-9.]+,[0-9.]+,2,1,bounds,")
 nlhinf_cli_test("run with a plant delay and an exponential integrator is exit 3 naming simulation.method, no file"
   ARGS run ${_scenarios}/lynx_hover_gauss_markov.toml --set plant.delay=0.0002
        --set "simulation.method=\"exponential_rk4_gust\"" -o @WORK@/out.csv EXIT 3

@@ -112,4 +112,51 @@ if(TARGET nlhinf_app)
   nlhinf_design_cli_test("max_convergence with energy <= 0 is an invalid scenario (exit 3)"
     ARGS design ${_scenarios}/f16_max_convergence.toml --set controller.energy=0 EXIT 3 STDOUT "^$"
     STDERR "controller.energy")
+  # ---- the price of the certificate and designs under implementation limits -----------------------
+  set(_f16 "${_scenarios}/f16_gust_L1750.toml")
+  nlhinf_design_cli_test("design reports the price of the certificate, F-16 mode 1: its own delay margin 1.29 ms, at most 3.52 ms for any certified design, 223 Hz"
+    ARGS design ${_f16} STDERR "^$"
+    CSV "delay_margin_s=^0\\.00129069" "crossover_rad_s=^1217\\.2" "limits_met=^$" "max_certified_delay_margin_s=^0\\.003521"
+        "min_certified_crossover_rad_s=^446\\.1" "min_certified_sample_rate_hz=^223\\.1" "min_certified_c_omega_bar=^1\\.33458"
+        "min_certified_c_omega=^42298" "weight_scale=^$")
+  nlhinf_design_cli_test("design of the hover: no floor under the certified bandwidth (inf, 0 Hz)"
+    ARGS design ${_scenarios}/lynx_hover.toml STDERR "^$"
+    CSV "max_certified_delay_margin_s=^inf$" "min_certified_sample_rate_hz=^0$" "min_certified_c_omega_bar=^0$")
+  nlhinf_design_cli_test("check warns that 100 Hz cannot hold any certified F-16 mode-1 design, naming the 223 Hz it needs"
+    ARGS check ${_f16} --set controller.sample_rate=100 STDOUT "^ok\n$"
+    STDERR "^warning: --set controller.sample_rate: no design certified by M of Eq. \\(28\\) at gamma = 2, rho_u = 1 \\(normalized units\\) can be held at 100 Hz: it needs at least 223\\.14 Hz")
+  nlhinf_design_cli_test("bounds at 100 Hz: exit 4 after the row, the delay margin and the hold named against the limit"
+    ARGS design ${_f16} --set controller.sample_rate=100 EXIT 4 CSV "limits_met=^0$" "feasible=^1$"
+    STDERR "warning: --set controller.sample_rate: no design certified"
+           "error: --set controller.sample_rate: the design's smallest loop-at-a-time delay margin is 0\\.00129069 s \\(loop l\\), below the 0\\.005 s \\(half a sample at 100 Hz\\)"
+           "has more than 0\\.00352141 s \\(max_certified_delay_margin_s\\)"
+           "error: --set controller.sample_rate: a zero-order hold at 100 Hz does not hold the design's loop")
+  nlhinf_design_cli_test("bounds with max_crossover: exit 4 naming controller.max_crossover and the least certified crossover"
+    ARGS design ${_f16} --set controller.max_crossover=300 EXIT 4 CSV "limits_met=^0$"
+    STDERR "error: --set controller.max_crossover: the design's crossover is 1217\\.2[0-9]* rad/s \\(loop l\\), above controller.max_crossover = 300 rad/s; every design certified at gamma = 2, rho_u = 1 \\(M of Eq. \\(28\\), normalized units\\) crosses over at 446\\.138 rad/s or more")
+  nlhinf_design_cli_test("given gains under a limit they miss: a warning, not an error (the design is an analysis)"
+    ARGS design ${_scenarios}/f16_velocity_body_rate.toml --set controller.min_delay_margin=0.5 CSV "limits_met=^0$"
+    STDERR "warning: --set controller.min_delay_margin: the design's smallest loop-at-a-time delay margin is 0\\.16[0-9]+ s")
+  nlhinf_design_cli_test("min_gamma, F-16 mode 1, 2 ms of delay margin: gamma = 1.3795, the margin met at 2 ms, certified"
+    ARGS design ${_f16} --set "controller.design=\"min_gamma\"" --set controller.min_delay_margin=0.002 STDERR "^$"
+    CSV "design=^min_gamma$" "gamma=^1\\.3794" "feasible=^1$" "limits_met=^1$" "delay_margin_s=^0\\.0020000" "lambda_max_bar=^-"
+        "weight_scale=^1$" "max_certified_delay_margin_s=^0\\.00222")
+  nlhinf_design_cli_test("max_performance, F-16 mode 1, 2 ms of delay margin: the weights scaled by 5.571, certified"
+    ARGS design ${_f16} --set "controller.design=\"max_performance\"" --set controller.min_delay_margin=0.002 STDERR "^$"
+    CSV "design=^max_performance$" "gamma=^2$" "rho_sigma=^5\\.5709" "rho_omega=^5\\.5709" "rho_eta=^5\\.5709"
+        "weight_scale=^5\\.5709" "feasible=^1$" "limits_met=^1$")
+  foreach(design min_gamma max_performance)
+    nlhinf_design_cli_test("${design}, F-16 mode 1, 60 ms of delay margin: exit 4 with the certificate's price in the message"
+      ARGS design ${_f16} --set "controller.design=\"${design}\"" --set controller.min_delay_margin=0.06 EXIT 4
+      CSV "feasible=^0$" "limits_met=^1$"
+      STDERR "error: --set controller.min_delay_margin: no (gains|weight scale)"
+             "the certificate's price[a-z ]*: every certified design has a delay margin of at most 0\\.00[34][0-9]+ s"
+             "the row printed is the best point found")
+  endforeach()
+  nlhinf_design_cli_test("max_performance, Lynx hover at 100 Hz with 60 ms of delay margin: certified, limits met"
+    ARGS design ${_scenarios}/lynx_hover.toml --set "controller.design=\"max_performance\"" --set controller.min_delay_margin=0.06
+         --set controller.sample_rate=100 STDERR "^$"
+    CSV "feasible=^1$" "limits_met=^1$" "delay_margin_s=^0\\.065" "weight_scale=^[0-9.]+e-0[0-9]$"
+    RERUN design ${_scenarios}/lynx_hover.toml --set "controller.design=\"max_performance\"" --set controller.min_delay_margin=0.06
+          --set controller.sample_rate=100 COMPARE stdout)
 endif()

@@ -17,7 +17,12 @@
 namespace nlhinf::cli {
 
 /// How the gains are obtained (controller.design).
-enum class DesignMethod { given, bounds, min_energy, max_convergence };
+enum class DesignMethod { given, bounds, min_energy, max_convergence, min_gamma, max_performance };
+/// Whether a design chooses weights as well as gains: γ (min_gamma) or the scale of ρσ, ρω, ρη
+/// (max_performance), both under the scenario's implementation limits.
+[[nodiscard]] constexpr bool designs_weights(DesignMethod d) noexcept {
+  return d == DesignMethod::min_gamma || d == DesignMethod::max_performance;
+}
 /// The units of controller.c_* (controller.gains).
 enum class GainUnits { normalized, physical };
 /// The disturbance model (gust.model).
@@ -39,7 +44,9 @@ struct Choices<DesignMethod> {
   static constexpr Choice<DesignMethod> table[] = {{"given", DesignMethod::given},
                                                    {"bounds", DesignMethod::bounds},
                                                    {"min_energy", DesignMethod::min_energy},
-                                                   {"max_convergence", DesignMethod::max_convergence}};
+                                                   {"max_convergence", DesignMethod::max_convergence},
+                                                   {"min_gamma", DesignMethod::min_gamma},
+                                                   {"max_performance", DesignMethod::max_performance}};
 };
 template <>
 struct Choices<GainUnits> {

@@ -805,11 +805,16 @@ void validate_controller(Reader& r, Scenario& s, bool trim_ok) {
     }
     return r.number(key);
   };
-  const auto gamma = weight("controller.gamma", has_gains, c.weights.gamma);
+  const auto rho_u = weight("controller.rho_u", has_gains, c.weights.rho_u);
+  // min_gamma designs γ: none is needed (a given one is replaced by the designed one); 2 ρu
+  // stands in until then.
+  const bool designs_gamma = design && *design == DesignMethod::min_gamma;
+  const auto gamma = designs_gamma && !r.present("controller.gamma")
+                         ? std::optional<double>(2 * rho_u.value_or(1.0))
+                         : weight("controller.gamma", has_gains, c.weights.gamma);
   const auto rho_sigma = weight("controller.rho_sigma", false, 1.0);
   const auto rho_omega = weight("controller.rho_omega", false, 1.0);
   const auto rho_eta = weight("controller.rho_eta", false, 1.0);
-  const auto rho_u = weight("controller.rho_u", has_gains, c.weights.rho_u);
   const bool weights_ok = all(gamma, rho_sigma, rho_omega, rho_eta, rho_u);
   if (weights_ok) c.weights = DesignWeightsd{*gamma, *rho_sigma, *rho_omega, *rho_eta, *rho_u};
 
@@ -863,6 +868,15 @@ void validate_controller(Reader& r, Scenario& s, bool trim_ok) {
     r.missing("controller.beta", "a number < 0; design = \"min_energy\" minimizes J subject to lambda_max(M) <= beta");
   } else if (c.design == DesignMethod::max_convergence && !r.present("controller.energy")) {
     r.missing("controller.energy", "a number > 0; design = \"max_convergence\" minimizes lambda_max(M) at J = energy");
+  } else if (designs_weights(c.design) && !r.present("controller.min_delay_margin") &&
+             !r.present("controller.max_crossover") && !r.present("controller.sample_rate")) {
+    r.problem("controller.design",
+              "design = \"" + std::string(name_of(c.design)) +
+                  "\" designs under implementation limits: give controller.min_delay_margin (s), "
+                  "controller.max_crossover (rad/s) or controller.sample_rate (Hz) (without one the gains grow "
+                  "without bound and " +
+                  (c.design == DesignMethod::min_gamma ? "gamma only approaches rho_u" : "so does the weight scale") +
+                  ")");
   }
 }
 

@@ -56,28 +56,31 @@ struct CertifiedBandwidthLimit {
 
 /// The least f_s at which `loop` meets the hold rule with `min_delay_margin_s`, given its
 /// continuous delay margin: max(1/(2(margin − minimum)), the least f_s whose hold is stable), the
-/// latter by bisection in log f_s (to 1e-9 relative) from a bracket grown by doubling. +∞ when
-/// margin ≤ minimum or no rate up to 1e12 Hz holds the loop.
+/// latter by bisection in log f_s (to 1e-6 relative) from a bracket grown by doubling. +∞ when
+/// margin ≤ minimum, or when no rate holds the loop up to 1e12 Hz or, with a plant delay τ, up to
+/// max_hold_delay_samples / τ (where the sampled loop is no longer evaluated).
 [[nodiscard]] inline double least_sample_rate(const analysis::LinearLoop<double>& loop, double delay_margin_s,
                                               double min_delay_margin_s) {
   const double inf = std::numeric_limits<double>::infinity();
   if (!(delay_margin_s > min_delay_margin_s)) return inf;
   const double half_sample = std::isfinite(delay_margin_s) ? 0.5 / (delay_margin_s - min_delay_margin_s) : 0.0;
+  const double highest = loop.delay > 0 ? max_hold_delay_samples / loop.delay : 1e12;
   const auto holds = [&](double f) { return zero_order_hold_spectral_radius(loop, 1.0 / f) < 1; };
   double lo = half_sample > 0 ? half_sample : 1e-3;
+  if (lo > highest) return inf;
   if (holds(lo)) {
     if (half_sample > 0) return half_sample;
     while (lo > 1e-12 && holds(lo / 2)) lo /= 2;  // no half-sample floor: find where the hold fails
     if (lo <= 1e-12) return 0;
     lo /= 2;
   }
-  double hi = lo * 2;
+  double hi = std::min(lo * 2, highest);
   while (!holds(hi)) {
+    if (hi >= highest) return inf;
     lo = hi;
-    hi *= 2;
-    if (hi > 1e12) return inf;
+    hi = std::min(hi * 2, highest);
   }
-  for (int i = 0; i < 100 && hi - lo > 1e-9 * hi; ++i) {
+  for (int i = 0; i < 100 && hi - lo > 1e-6 * hi; ++i) {
     const double mid = std::sqrt(lo * hi);
     (holds(mid) ? hi : lo) = mid;
   }

@@ -62,12 +62,17 @@ struct LoopModel {
   });
 }
 
+/// The longest plant delay, in whole samples, zero_order_hold_spectral_radius evaluates (each
+/// sample of delay adds six states to the sampled loop).
+inline constexpr int max_hold_delay_samples = 48;
+
 /// The spectral radius of the loop sampled every `period` seconds behind a zero-order hold: the
 /// command u_k = K x(kT) held over [kT + τ, (k+1)T + τ) (τ the loop's delay, as sim::SampledLoop
 /// applies it). With τ = dT + δ, 0 ≤ δ < T, the input over [kT, (k+1)T) is u_{k−d−1} until kT + δ and
 /// u_{k−d} after it, so x_{k+1} = Φ x_k + Φ(T−δ) Γ(δ) u_{k−d−1} + Γ(T−δ) u_{k−d} exactly (Φ(t), Γ(t)
 /// the held-input discretization over t, core/matrix_exponential.hpp), and the state
-/// [x_k; u_{k−1}; …; u_{k−d−1}] evolves linearly. < 1: stable. NaN for an invalid loop or period.
+/// [x_k; u_{k−1}; …; u_{k−d−1}] evolves linearly. < 1: stable. NaN for an invalid loop or period,
+/// or a delay of more than max_hold_delay_samples samples.
 [[nodiscard]] inline double zero_order_hold_spectral_radius(const analysis::LinearLoop<double>& loop,
                                                             double period) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -77,8 +82,8 @@ struct LoopModel {
   const double tau = loop.delay;
   const int d = static_cast<int>(std::floor(tau / period));
   const double delta = tau - d * period;  // in [0, T)
+  if (d > max_hold_delay_samples) return nan;  // not evaluated: the state would grow past ~300
   const int size = n + inputs * (d + 1);
-  if (d > 1000) return nan;  // a delay of a thousand samples: not evaluated
   const Eigen::MatrixXd a = loop.a.topLeftCorner(n, n);
   const Eigen::MatrixXd b = loop.b.topRows(n);
   const Eigen::MatrixXd k = loop.k.leftCols(n);

@@ -23,7 +23,7 @@ DesignProblem problem_of(const Scenario& s, const MassPropertiesd& body, const T
 /// do, the others in the units `controller.gains` names.
 bool designs_in_normalized_units(const ControllerSpec& c) {
   return c.gains == GainUnits::normalized || c.design == DesignMethod::min_energy ||
-         c.design == DesignMethod::max_convergence;
+         c.design == DesignMethod::max_convergence || designs_weights(c.design);
 }
 
 /// λmax of the mode's certificate; the scenario was validated, so a refusal is a bug.
@@ -138,6 +138,71 @@ DesignResult optimized_design(const Scenario& s, const DesignProblem& problem, s
   return r;
 }
 
+/// The first implementation limit the scenario gives, to name in messages.
+const char* limit_key(const Scenario& s) {
+  const ControllerSpec& c = s.controller;
+  return c.min_delay_margin ? "controller.min_delay_margin"
+         : c.max_crossover  ? "controller.max_crossover"
+                            : "controller.sample_rate";
+}
+
+/// The price of the certificate at weights w (the scenario's, or a design's).
+CertifiedBandwidthLimit price_at(const Scenario& s, const DesignWeightsd& w);
+
+/// design = "min_gamma" / "max_performance" (nlhinf::design_min_gamma / design_max_performance)
+/// in the normalized problem under the scenario's limits. Fills `infeasible` with the exit-4
+/// message when no γ / weight scale certifies gains meeting them.
+LimitedDesignResult limited_design(const Scenario& s, const DesignProblem& normalized,
+                                   std::vector<std::string>& infeasible) {
+  const ControllerSpec& c = s.controller;
+  const Normalizationd& n = s.normalization;
+  const LimitedProblem problem{normalized, ControlGains<double>{n.gain_sigma(), n.gain_omega(), n.gain_omega_eps()},
+                               LoopModel{c.mode, s.vehicle.body, s.trim.trim, c.weights, s.plant.plant},
+                               limits_of(s)};
+  const bool min_gamma = c.design == DesignMethod::min_gamma;
+  const LimitedDesignResult r = min_gamma ? design_min_gamma(problem) : design_max_performance(problem);
+  switch (r.status) {
+    case DesignStatus::ok: return r;
+    case DesignStatus::infeasible: break;
+    case DesignStatus::invalid_problem:
+      throw ScenarioError({Diagnostic{s.where("controller.mode"), "controller.mode",
+                                      "design = \"" + std::string(name_of(c.design)) + "\" needs a mode with a rate "
+                                      "gain (" + describe(r.problem_status) + ")"}});
+    case DesignStatus::optimizer_failed:
+    case DesignStatus::certification_failed:
+      throw Error(ExitCode::numerical_failure, located(s, "controller.design") + describe(r.status));
+  }
+  const std::string equation = mode_info(c.mode).certificate_name;
+  const std::string at = "rho_sigma = " + format_number(c.weights.rho_sigma) + ", rho_omega = " +
+                         format_number(c.weights.rho_omega) + ", rho_eta = " + format_number(c.weights.rho_eta) +
+                         ", rho_u = " + format_number(c.weights.rho_u);
+  if (min_gamma) {
+    infeasible.push_back(located(s, limit_key(s)) + "no gains meeting the implementation limits are certified by " +
+                         equation + " at any gamma up to 1e6 rho_u (design min_gamma at " + at +
+                         ", normalized units)");
+  } else {
+    infeasible.push_back(located(s, limit_key(s)) + "no weight scale s > 0 certifies gains meeting the "
+                         "implementation limits (design max_performance, " + equation + " at gamma = " +
+                         format_number(c.weights.gamma) + ", rho_u = " + format_number(c.weights.rho_u) +
+                         ", normalized units)");
+  }
+  DesignWeightsd far = c.weights;
+  if (min_gamma) far.gamma = 1e6 * c.weights.rho_u;
+  const CertifiedBandwidthLimit price = price_at(s, far);
+  if (price.rate_gain > 0)
+    infeasible.push_back(std::string("the certificate's price") + (min_gamma ? " as gamma grows" : "") +
+                         ": every certified design has a delay margin of at most " +
+                         short_number(price.max_delay_margin_s) + " s and a crossover of at least " +
+                         short_number(price.min_crossover_rad_s) + " rad/s, " +
+                         (std::isfinite(price.min_sample_rate_hz)
+                              ? "and needs at least " + short_number(price.min_sample_rate_hz) + " Hz"
+                              : std::string("so no sample rate leaves it controller.min_delay_margin")) +
+                         " (docs/gain-design.md#the-price-of-the-certificate)");
+  infeasible.push_back("the row printed is the best point found, " + gains_text(c.mode, r.gains) +
+                       " (feasible = 0)");
+  return r;
+}
+
 }  // namespace
 
 const std::vector<std::string>& design_columns() {
@@ -149,7 +214,7 @@ const std::vector<std::string>& design_columns() {
       // The design's loop and the price of the certificate (docs/gain-design.md).
       "delay_margin_s", "crossover_rad_s", "limits_met", "max_certified_delay_margin_s",
       "min_certified_crossover_rad_s", "min_certified_sample_rate_hz", "min_certified_c_omega_bar",
-      "min_certified_c_omega"};
+      "min_certified_c_omega", "weight_scale"};
   return columns;
 }
 
@@ -162,7 +227,12 @@ ImplementationLimits limits_of(const Scenario& s) {
   return l;
 }
 
-CertifiedBandwidthLimit certificate_price(const Scenario& s) {
+CertifiedBandwidthLimit certificate_price(const Scenario& s) { return price_at(s, s.controller.weights); }
+
+namespace {
+CertifiedBandwidthLimit price_at(const Scenario& scenario, const DesignWeightsd& w) {
+  Scenario s = scenario;
+  s.controller.weights = w;
   const ControllerSpec& c = s.controller;
   if (!has_certificate(c.mode)) return {};
   const Normalizationd& n = s.normalization;
@@ -176,6 +246,7 @@ CertifiedBandwidthLimit certificate_price(const Scenario& s) {
   const LoopModel model{c.mode, s.vehicle.body, s.trim.trim, c.weights, s.plant.plant};
   return certified_bandwidth_limit(problem, factors, model, limits_of(s).min_delay_margin_s);
 }
+}  // namespace
 
 std::string sample_rate_warning(const Scenario& s, const CertifiedBandwidthLimit& limit) {
   const std::optional<double>& rate = s.controller.sample_rate;
@@ -187,8 +258,9 @@ std::string sample_rate_warning(const Scenario& s, const CertifiedBandwidthLimit
                      (designs_in_normalized_units(c) ? "normalized" : "physical") + " units) can be held at " +
                      format_number(*rate) + " Hz";
   if (c.min_delay_margin) text += " with controller.min_delay_margin = " + format_number(*c.min_delay_margin) + " s";
-  text += ": it needs " + (std::isfinite(limit.min_sample_rate_hz) ? "at least " + short_number(limit.min_sample_rate_hz) + " Hz"
-                                                                   : std::string("more delay margin than any has")) +
+  text += ": it needs " +
+          (std::isfinite(limit.min_sample_rate_hz) ? "at least " + short_number(limit.min_sample_rate_hz) + " Hz"
+                                                    : std::string("more delay margin than any has")) +
           " (the certificate's least rate gain gives a crossover of at least " +
           short_number(limit.min_crossover_rad_s) + " rad/s and a delay margin of at most " +
           short_number(limit.max_delay_margin_s) + " s, docs/gain-design.md#the-price-of-the-certificate)";
@@ -202,7 +274,7 @@ void time_design(const Scenario& s, DesignRow& row) {
   row.limits = limits_of(s);
   const LoopTiming t = loop_timing(linear_loop(model, phys), row.limits.sample_rate_hz);
   row.timing = t;
-  const CertifiedBandwidthLimit limit = certificate_price(s);
+  const CertifiedBandwidthLimit limit = price_at(s, row.weights);
   row.limit = limit;
   if (std::isfinite(limit.rate_gain)) {
     const double g = s.normalization.gain_omega();
@@ -213,8 +285,8 @@ void time_design(const Scenario& s, DesignRow& row) {
   row.limit_failures.clear();
   if (!row.limits.any()) return;
   const LimitVerdict v = judge(t, row.limits);
-  const std::string certified = " at gamma = " + format_number(c.weights.gamma) + ", rho_u = " +
-                                format_number(c.weights.rho_u) + " (" + mode_info(c.mode).certificate_name + ", " +
+  const std::string certified = " at gamma = " + format_number(row.weights.gamma) + ", rho_u = " +
+                                format_number(row.weights.rho_u) + " (" + mode_info(c.mode).certificate_name + ", " +
                                 (designs_in_normalized_units(c) ? "normalized" : "physical") + " units)";
   const auto channel = [](int i) { return i >= 0 ? std::string(" (loop ") + control_channel_name(i) + ")" : std::string(); };
   if (!v.stable)
@@ -228,24 +300,34 @@ void time_design(const Scenario& s, DesignRow& row) {
               " Hz)";
     else if (c.sample_rate)
       need += " (half a sample at " + format_number(*c.sample_rate) + " Hz)";
-    row.limit_failures.push_back(located(s, key) + "the design's smallest loop-at-a-time delay margin is " +
-                                 short_number(t.delay_margin_s) + " s" + channel(t.delay_channel) + ", below the " +
-                                 need + " the limits ask; no design certified" + certified + " has more than " +
-                                 short_number(limit.max_delay_margin_s) + " s (max_certified_delay_margin_s)");
+    std::string text = located(s, key) + "the design's smallest loop-at-a-time delay margin is " +
+                       short_number(t.delay_margin_s) + " s" + channel(t.delay_channel) + ", below the " + need +
+                       " the limits ask";
+    if (std::isfinite(limit.max_delay_margin_s))
+      text += "; no design certified" + certified + " has more than " + short_number(limit.max_delay_margin_s) +
+              " s (max_certified_delay_margin_s)";
+    else
+      text += " (certified designs with more exist: design = \"max_performance\" finds one)";
+    row.limit_failures.push_back(text);
   }
-  if (v.stable && !v.crossover)
-    row.limit_failures.push_back(located(s, "controller.max_crossover") + "the design's crossover is " +
-                                 short_number(t.crossover_rad_s) + " rad/s" + channel(t.crossover_channel) +
-                                 ", above controller.max_crossover = " + format_number(*c.max_crossover) +
-                                 " rad/s; every design certified" + certified + " crosses over at " +
-                                 short_number(limit.min_crossover_rad_s) + " rad/s or more (min_certified_crossover_rad_s)");
-  if (v.stable && !v.hold)
-    row.limit_failures.push_back(located(s, "controller.sample_rate") + "a zero-order hold at " +
-                                 format_number(*c.sample_rate) +
-                                 " Hz does not hold the design's loop (spectral radius of its sampled linearization " +
-                                 short_number(t.hold_spectral_radius) + " >= 1); a design certified" + certified +
-                                 " needs " + short_number(limit.min_sample_rate_hz) +
-                                 " Hz or more (min_certified_sample_rate_hz)");
+  if (v.stable && !v.crossover) {
+    std::string text = located(s, "controller.max_crossover") + "the design's crossover is " +
+                       short_number(t.crossover_rad_s) + " rad/s" + channel(t.crossover_channel) +
+                       ", above controller.max_crossover = " + format_number(*c.max_crossover) + " rad/s";
+    if (limit.min_crossover_rad_s > 0)
+      text += "; every design certified" + certified + " crosses over at " + short_number(limit.min_crossover_rad_s) +
+              " rad/s or more (min_certified_crossover_rad_s)";
+    row.limit_failures.push_back(text);
+  }
+  if (v.stable && !v.hold) {
+    std::string text = located(s, "controller.sample_rate") + "a zero-order hold at " + format_number(*c.sample_rate) +
+                       " Hz does not hold the design's loop (spectral radius of its sampled linearization " +
+                       short_number(t.hold_spectral_radius) + " >= 1)";
+    if (limit.min_sample_rate_hz > 0)
+      text += "; a design certified" + certified + " needs " + short_number(limit.min_sample_rate_hz) +
+              " Hz or more (min_certified_sample_rate_hz)";
+    row.limit_failures.push_back(text);
+  }
 }
 
 DesignRow compute_design(const Scenario& s) {
@@ -259,13 +341,14 @@ DesignRow compute_design(const Scenario& s) {
                                         describe(Status::mode_without_certificate) + "; choose " + modes + ")"}});
   }
   const Normalizationd& n = s.normalization;
-  const DesignProblem physical = problem_of(s, s.vehicle.body, s.trim.trim);
-  const DesignProblem normalized = problem_of(s, n.normalize(s.vehicle.body), n.normalize(s.trim.trim));
+  DesignProblem physical = problem_of(s, s.vehicle.body, s.trim.trim);
+  DesignProblem normalized = problem_of(s, n.normalize(s.vehicle.body), n.normalize(s.trim.trim));
   const bool in_normalized = designs_in_normalized_units(c);
   const GainSet use = gains_used_by(c.mode);
 
   ControlGains<double> design_gains;  // in the units of `gains` (normalized for the optimizing designs)
   std::optional<DesignResult> optimized;
+  std::optional<LimitedDesignResult> limited;
   std::vector<std::string> infeasible;
   if (c.design == DesignMethod::given) {
     design_gains.c_sigma = use.c_sigma ? *c.c_sigma : 0.0;
@@ -273,10 +356,15 @@ DesignRow compute_design(const Scenario& s) {
     design_gains.c_omega_eps = use.c_omega_eps ? *c.c_omega_eps : 0.0;
   } else if (c.design == DesignMethod::bounds) {
     design_gains = bounds_design(s, in_normalized ? normalized : physical);
+  } else if (designs_weights(c.design)) {
+    limited = limited_design(s, normalized, infeasible);
+    design_gains = limited->gains;
+    physical.weights = normalized.weights = limited->weights;  // the designed γ or ρ's
   } else {
     optimized = optimized_design(s, normalized, infeasible);
     design_gains = optimized->gains_bar;
   }
+  const DesignWeightsd& weights = normalized.weights;
   // Eq. (58) (and ERRATA 10 for Cωε).
   const ControlGains<double> barred = in_normalized ? design_gains : n.normalize(design_gains);
   const ControlGains<double> phys = in_normalized ? n.to_physical(design_gains) : design_gains;
@@ -285,15 +373,16 @@ DesignRow compute_design(const Scenario& s) {
   row.mode = c.mode;
   row.design = c.design;
   row.gains = in_normalized ? GainUnits::normalized : GainUnits::physical;
-  row.weights = c.weights;
+  row.weights = weights;
+  if (limited) row.weight_scale = limited->weight_scale;
   row.c_sigma_bar = if_used(use.c_sigma, barred.c_sigma);
   row.c_omega_bar = if_used(use.c_omega, barred.c_omega);
   row.c_omega_eps_bar = if_used(use.c_omega_eps, barred.c_omega_eps);
-  row.c_eta_bar = if_used(use.c_omega_eps, attitude_gain_eta(barred, c.weights));  // Eq. (41)
+  row.c_eta_bar = if_used(use.c_omega_eps, attitude_gain_eta(barred, weights));  // Eq. (41)
   row.c_sigma = if_used(use.c_sigma, phys.c_sigma);
   row.c_omega = if_used(use.c_omega, phys.c_omega);
   row.c_omega_eps = if_used(use.c_omega_eps, phys.c_omega_eps);
-  row.c_eta = if_used(use.c_omega_eps, attitude_gain_eta(phys, c.weights));
+  row.c_eta = if_used(use.c_omega_eps, attitude_gain_eta(phys, weights));
 
   const ControlGains<double> bounds = analytic_bounds(normalized, barred);
   row.bound_c_sigma_bar = if_used(use.c_sigma, bounds.c_sigma);
@@ -308,6 +397,11 @@ DesignRow compute_design(const Scenario& s) {
     row.lambda_max_bar = optimized->lambda_max_bar;  // the same mode-class value, as certified
     row.J = optimized->J;
     row.feasible = optimized->feasible;  // λ̄max < 0 and the design's target met
+    row.infeasible = std::move(infeasible);
+  }
+  if (limited) {
+    row.lambda_max_bar = limited->lambda_max;
+    row.feasible = limited->status == DesignStatus::ok;  // λ̄max < 0 and the limits met
     row.infeasible = std::move(infeasible);
   }
   if (limits_of(s).any()) time_design(s, row);
@@ -346,7 +440,8 @@ CsvTable design_table(const DesignRow& r) {
                  r.limit ? format_number(r.limit->min_crossover_rad_s) : std::string(),
                  r.limit ? format_number(r.limit->min_sample_rate_hz) : std::string(),
                  format_optional(r.limit_c_omega_bar),
-                 format_optional(r.limit_c_omega)});
+                 format_optional(r.limit_c_omega),
+                 format_optional(r.weight_scale)});
   return table;
 }
 

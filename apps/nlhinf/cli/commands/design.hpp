@@ -29,6 +29,7 @@
 #include <nlhinf/core/weights.hpp>
 #include <nlhinf/design/bandwidth_limit.hpp>
 #include <nlhinf/design/implementation_limits.hpp>
+#include <nlhinf/design/within_limits.hpp>
 
 #include "cli/csv.hpp"
 #include "cli/scenario.hpp"
@@ -62,6 +63,8 @@ struct DesignRow {
   /// The limits the design misses, one message line each: exit 4 for a computed design (after
   /// the row is written), a warning for design = "given" (an analysis) and in `run`.
   std::vector<std::string> limit_failures;
+  /// max_performance: the scale s of ρσ, ρω, ρη (the row's weights are the scaled ones).
+  std::optional<double> weight_scale;
 
   /// λmax in the units of `gains` (the one `feasible` is decided on).
   [[nodiscard]] double lambda_max_design_units() const noexcept {

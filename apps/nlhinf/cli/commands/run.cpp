@@ -3,6 +3,7 @@
 #include "cli/commands/run.hpp"
 
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,21 +53,9 @@ RunResult compute_run(const Scenario& s, const std::vector<std::string>& overrid
   RunResult result;
   result.units = s.units;
   result.weight = s.plant.plant.body.mass() * standard_gravity(s.units);
-  const InitialSpec& i = s.initial;
-  Context c{s,
-            overrides,
-            resolve_settings(s),
-            Deviation<double>{i.velocity_error, i.rate_error, quaternion_from_euler_degrees(i.attitude_deg)},
-            false,
-            request.csv,
-            result,
-            request.jobs};
-  result.duration = c.settings.options.duration;
-  result.output_step = c.settings.options.output_step;
   const ModeInfo mode = mode_info(s.controller.mode);
-  c.twin = request.open_loop_twin && s.gust.model != GustModel::none && mode.gains.count() > 0;
-
   ControlGains<double> gains;
+  std::optional<Scenario> designed;  // the scenario with the weights a limited design chose
   if (mode.gains.count() > 0) {
     // Exactly the gains `nlhinf design` prints (a sweep computes each design once and passes it).
     const DesignRow row = request.design != nullptr ? *request.design : compute_design(s);
@@ -78,7 +67,25 @@ RunResult compute_run(const Scenario& s, const std::vector<std::string>& overrid
     for (const std::string& line : row.limit_failures)
       result.warnings.push_back("the design misses an implementation limit: " + line);
     gains = ControlGains<double>{row.c_sigma.value_or(0), row.c_omega.value_or(0), row.c_omega_eps.value_or(0)};
+    if (designs_weights(row.design)) {
+      designed = s;
+      designed->controller.weights = row.weights;  // γ (min_gamma) or the scaled ρ's (max_performance)
+    }
   }
+  const Scenario& flown = designed ? *designed : s;
+  const InitialSpec& i = s.initial;
+  Context c{flown,
+            overrides,
+            resolve_settings(flown),
+            Deviation<double>{i.velocity_error, i.rate_error, quaternion_from_euler_degrees(i.attitude_deg)},
+            false,
+            request.csv,
+            result,
+            request.jobs};
+  result.duration = c.settings.options.duration;
+  result.output_step = c.settings.options.output_step;
+  c.twin = request.open_loop_twin && s.gust.model != GustModel::none && mode.gains.count() > 0;
+
   static constexpr void (*parts[])(Context&, const ControlGains<double>&) = {&run_part<0>, &run_part<1>, &run_part<2>,
                                                                              &run_part<3>};
   static_assert(sizeof(parts) / sizeof(parts[0]) == kRunParts);
