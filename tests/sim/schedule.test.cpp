@@ -279,6 +279,50 @@ TEST_CASE("MetricsRecorder as the sink of a run: the metrics of the trajectory (
   CHECK(m.max_quaternion_drift < 1e-12);
 }
 
+TEST_CASE("MetricsRecorder: the dissipation margin is 1 - int z'z / (gamma^2 int d'd + 2 E_bar(x(0))), NaN without a storage") {
+  const Design d = f16_design();
+  using Loop = sim::ClosedLoop<Mode1, sim::NoGust<double>>;
+  const auto loop = make_loop<Mode1>(d, sim::NoGust<double>());
+  const Loop::State x0 = initial(loop, V3(10, -5, 2), V3(0.01, 0, -0.02));
+  const double storage = loop.sample(x0).lyapunov_bar;
+  REQUIRE(storage > 0);
+  sim::MetricsRecorder<Loop> recorder(loop, x0);
+  Loop::State x = x0;
+  x(Loop::quadrature_index + 2) = 0.7 * storage;  // ∫z̄ᵀz̄
+  x(Loop::quadrature_index + 3) = 0.1;            // ∫d̄ᵀd̄
+  const sim::Metrics m = recorder.finish(x, 1);
+  const double gamma = d.weights.gamma;
+  CHECK(m.initial_storage == storage);
+  CHECK(m.dissipation_margin == Approx(1 - 0.7 * storage / (gamma * gamma * 0.1 + 2 * storage)).epsilon(1e-15));
+  // From the trim without disturbance the right-hand side is 0: no margin to speak of.
+  sim::MetricsRecorder<Loop> at_trim(loop, loop.trim_state());
+  CHECK(std::isnan(at_trim.finish(loop.trim_state(), 1).dissipation_margin));
+  // Without x(0) (the one-argument recorder) or a storage function (open loop): NaN.
+  CHECK(std::isnan(sim::MetricsRecorder<Loop>(loop).finish(x, 1).dissipation_margin));
+  const auto open = make_loop<OpenLoop>(d, sim::NoGust<double>());
+  CHECK(std::isnan(sim::MetricsRecorder<decltype(open)>(open, open.trim_state()).finish(open.trim_state(), 1)
+                       .dissipation_margin));
+}
+
+TEST_CASE("MetricsRecorder from x(0) != 0: the certified F-16 loop satisfies the dissipation inequality, with an L2 gain above gamma") {
+  // From rest away from the trim the transient's z energy is not bounded by gamma^2 int d'd alone
+  // (the L2 gain exceeds gamma), but the inequality with 2 E_bar(x(0)) holds (Theorem 1, Eq. 5).
+  const Design d = f16_design();
+  using Loop = sim::ClosedLoop<Mode1, sim::DrydenGust<double>>;
+  const auto loop = make_loop<Mode1>(d, f16_dryden(d, 1750));
+  const Loop::State x0 = initial(loop, V3(50, -20, 10), V3(0.2, -0.1, 0.1));
+  const sim::SimulationOptions o = rk4_options(18, 2, 0.01, 0.01);
+  const auto tr = rk4(loop, x0, o);
+  REQUIRE(tr.report.ok());
+  sim::MetricsRecorder<Loop> recorder(loop, x0);
+  for (const auto& x : tr.x) recorder.observe(x);
+  const sim::Metrics m = recorder.finish(tr.x.back(), o.duration);
+  INFO("L2 gain " << m.l2_gain << ", dissipation margin " << m.dissipation_margin);
+  CHECK(m.l2_gain > d.weights.gamma);
+  CHECK(m.dissipation_margin > 0);
+  CHECK(m.dissipation_margin < 1);
+}
+
 // ---- sim::validate(SimulationOptions): one test per problem ------------------------------------
 
 namespace {

@@ -117,7 +117,8 @@ TEST_CASE("sweep: a point whose integration fails is a row with status integrato
     REQUIRE(row[column(r.table, "rms_h1")].empty());
     REQUIRE(row[column(r.table, "peak_force")].empty());
     REQUIRE(row[column(r.table, "peak_moment")].empty());
-    REQUIRE(row.back() == "0");  // bounded, the last column: the integration did not reach T
+    REQUIRE(row[column(r.table, "bounded")] == "0");  // the integration did not reach T
+    REQUIRE(row.back().empty());                      // dissipation_margin: no run to measure
   }
 }
 
@@ -183,13 +184,14 @@ TEST_CASE("sweep: Monte Carlo draws each key from its distribution, one row per 
   REQUIRE(r.table.columns()[1] == "plant.mass_scale");
   REQUIRE(r.table.columns()[2] == "sample");
   REQUIRE(r.table.columns()[3] == "seed");
-  REQUIRE(r.table.columns().back() == "bounded");
+  REQUIRE(r.table.columns().back() == "dissipation_margin");
   double sum_i = 0, sum_m = 0, sum_m2 = 0;
   for (std::size_t i = 0; i < r.table.rows().size(); ++i) {
     const auto& row = r.table.rows()[i];
     REQUIRE(row[2] == std::to_string(i + 1));
     REQUIRE(row[column(r.table, "status")] == "ok");
-    REQUIRE(row.back() == "1");
+    REQUIRE(row[column(r.table, "bounded")] == "1");
+    REQUIRE(std::stod(row.back()) > 0);  // the dissipation inequality held despite the model error
     const double inertia = std::stod(row[0]), mass = std::stod(row[1]);
     REQUIRE(inertia > 0.9);
     REQUIRE(inertia <= 1.1);

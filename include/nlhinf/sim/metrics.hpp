@@ -1,8 +1,8 @@
 #pragma once
 /// @file
 /// The metrics of one simulated run, computed exactly as `nlhinf run` and `nlhinf sweep` print
-/// them (docs/simulation.md, "Outputs and metrics"): rms h1, the L2 gain of ERRATA 14, peaks over
-/// the output times, the final state. Real-time grade (no heap), so an embedding user computes
+/// them (docs/simulation.md, "Outputs and metrics"): rms h1, the L2 gain of ERRATA 14 and the
+/// dissipation inequality it comes from, peaks over the output times, the final state. Real-time grade (no heap), so an embedding user computes
 /// them as the tool does.
 
 #include <algorithm>
@@ -30,6 +30,14 @@ struct Metrics {
   double max_quaternion_drift = 0;  ///< max over the output times of |‖q‖ − 1|
   double peak_force = 0;            ///< max over the output times of ‖u_σ‖, the force demanded (physical)
   double peak_moment = 0;           ///< max over the output times of ‖u_ω‖, the moment demanded (physical)
+  /// Ē(x̄(0)): the normalized problem's storage (Lyapunov) function at the start; NaN without one.
+  double initial_storage = std::numeric_limits<double>::quiet_NaN();
+  /// What the certificate guarantees from any x(0) is the dissipation inequality
+  ///   ∫z̄ᵀz̄ dt̄ ≤ γ² ∫d̄ᵀd̄ dt̄ + 2 Ē(x̄(0))          (the HJPDI integrated: Ė ≤ ½γ²|d̄|² − ½|z̄|²),
+  /// of which the L2-gain bound is the case x(0) = 0. This is its relative slack,
+  /// 1 − ∫z̄ᵀz̄ / (γ²∫d̄ᵀd̄ + 2Ē(x̄(0))): ≥ 0 when the run satisfies it. NaN without a storage
+  /// function or when the right-hand side is 0 (no disturbance, x(0) = 0).
+  double dissipation_margin = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Accumulates a run's metrics: observe() at every output time (the sink of sim::simulate), then
@@ -40,6 +48,9 @@ class MetricsRecorder {
   using State = typename Loop::State;
 
   explicit MetricsRecorder(const Loop& loop) noexcept : loop_(&loop) {}
+  /// The same for a run from x0, whose storage Ē(x̄(0)) the dissipation inequality needs.
+  MetricsRecorder(const Loop& loop, const State& x0) noexcept
+      : loop_(&loop), initial_storage_(double(loop.sample(x0).lyapunov_bar)) {}
 
   /// The state at an output time.
   void observe(const State& x) noexcept {
@@ -72,11 +83,16 @@ class MetricsRecorder {
     m.final_omega = double(end.omega.norm());
     m.final_attitude_deg = double(geodesic_distance(end.attitude)) * Constants<double>::degrees_per_radian();
     m.final_lyapunov = double(end.lyapunov);
+    m.initial_storage = initial_storage_;
+    const double gamma = double(loop_->mode().weights().gamma);
+    const double supply = gamma * gamma * m.d_energy + 2 * initial_storage_;
+    if (supply > 0) m.dissipation_margin = 1 - m.z_energy / supply;  // NaN propagates from the storage
     return m;
   }
 
  private:
   const Loop* loop_;
+  double initial_storage_ = std::numeric_limits<double>::quiet_NaN();
   Metrics m_;
 };
 

@@ -358,7 +358,7 @@ Outcome integrate(const Loop& loop, const typename Loop::State& x0, const sim::S
                   const RowFormat& format, NoiseSource&& noise, RunCsv* csv, RowPipe* pipe = nullptr) {
   using State = typename Loop::State;
   Outcome out;
-  sim::MetricsRecorder<Loop> metrics(loop);
+  sim::MetricsRecorder<Loop> metrics(loop, x0);
   const auto start = Clock::now();
   State x = x0;
   const auto sink = [&](double t, const State& y) {

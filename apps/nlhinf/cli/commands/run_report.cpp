@@ -204,6 +204,16 @@ std::string run_summary(const RunResult& r) {
   o << "  L2 gain (normalized, sqrt(int z'z / int d'd), z = [h1; rho_u u]) = " << short_number(m.l2_gain);
   if (r.open_loop) o << "; open loop (u = 0, same gusts) = " << short_number(r.open_loop->l2_gain);
   o << '\n';
+  if (!std::isnan(m.dissipation_margin)) {
+    // What the certificate bounds from this x(0) (docs/simulation.md#outputs-and-metrics).
+    const double gamma = r.design ? r.design->weights.gamma : 0.0;
+    o << "  dissipation (normalized): int z'z = " << short_number(m.z_energy)
+      << " <= gamma^2 int d'd + 2 E_bar(x(0)) = " << short_number(gamma * gamma * m.d_energy) << " + "
+      << short_number(2 * m.initial_storage) << ": margin " << short_number(m.dissipation_margin)
+      << (m.dissipation_margin >= 0 ? "" : " (EXCEEDED)");
+    if (m.initial_storage > 0) o << "; from x(0) != 0 the bound is this inequality, not L2 gain <= gamma";
+    o << '\n';
+  }
   if (r.open_loop) {
     o << "  open loop: rms h1 = " << short_number(r.open_loop->rms_h1) << " " << h1_unit << " (physical), "
       << short_number(r.open_loop->rms_h1_bar) << " (normalized); peak h1 = " << short_number(r.open_loop->peak_h1)

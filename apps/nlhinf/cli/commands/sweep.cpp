@@ -186,7 +186,7 @@ struct DesignOutcome {
 struct PointOutcome {
   std::vector<std::string> fields;
   std::string message;
-  enum class Kind { ok, uncertified, no_gains, integrator_failure } kind = Kind::ok;
+  enum class Kind { ok, uncertified, bound_exceeded, no_gains, integrator_failure } kind = Kind::ok;
 };
 
 std::string optional_field(const std::optional<double>& x) { return format_optional(x); }
@@ -197,11 +197,17 @@ std::string optional_field(const std::optional<double>& x) { return format_optio
 void fail_point(std::vector<std::string>& fields, std::size_t keys, const char* status, const char* bounded) {
   const auto& columns = sweep_columns();
   const auto status_column = std::find(columns.begin(), columns.end(), "status") - columns.begin();
+  const auto bounded_column = std::find(columns.begin(), columns.end(), "bounded") - columns.begin();
   fields.resize(keys + static_cast<std::size_t>(status_column));  // the metrics before status: empty
   fields.push_back(status);
-  fields.resize(keys + columns.size() - 1);  // the peak demands after it: empty
+  fields.resize(keys + static_cast<std::size_t>(bounded_column));  // the peak demands after it: empty
   fields.push_back(bounded);
+  fields.resize(keys + columns.size());  // dissipation_margin: empty
 }
+
+/// How far below 0 a run's dissipation margin may fall before its row says bound_exceeded: the
+/// integrals' quadrature error (relative 1e-9 or below at the default tolerances) with room.
+constexpr double kDissipationTolerance = 1e-6;
 
 /// Clears the progress line on destruction (also when the sweep throws).
 class ProgressLine {
@@ -245,7 +251,8 @@ const std::vector<std::string>& sweep_columns() {
   static const std::vector<std::string> columns{
       "seed",       "design",      "c_sigma_bar",      "c_omega_bar",  "rms_h1",
       "rms_h1_bar", "rms_h1_open", "l2_gain",          "l2_gain_open", "max_h1",
-      "status",     "peak_force",  "peak_load_factor", "peak_moment",  "bounded"};
+      "status",     "peak_force",  "peak_load_factor", "peak_moment",  "bounded",
+      "dissipation_margin"};
   return columns;
 }
 
@@ -360,7 +367,7 @@ SweepResult compute_sweep(const std::string& path, const std::vector<Override>& 
   if (!spec.random.empty()) columns.push_back("sample");
   const std::size_t keys = columns.size();
   for (const std::string& c : sweep_columns()) columns.push_back(c);
-  SweepResult result{CsvTable(std::move(columns)), 0, 0, 0, 0, {}, 0, 1, base.units};
+  SweepResult result{CsvTable(std::move(columns)), 0, 0, 0, 0, 0, {}, 0, 1, base.units};
   result.points = V * R * S * D;
   const PointRange range = shard_range(result.points, options.shard);
   const auto point_at = [&](std::size_t p) {
@@ -449,7 +456,13 @@ SweepResult compute_sweep(const std::string& path, const std::vector<Override>& 
         try {
           const RunResult r = compute_run(s, {}, request);
           const bool certified = row == nullptr || (row->feasible && row->infeasible.empty());
-          out.kind = certified ? PointOutcome::Kind::ok : PointOutcome::Kind::uncertified;
+          // The normalized certificate's dissipation inequality, checked on the run (the plant,
+          // sampling or saturation may break what the model's certificate promises).
+          const bool exceeded = certified && row != nullptr && row->lambda_max_bar < 0 &&
+                                r.metrics.dissipation_margin < -kDissipationTolerance;
+          out.kind = !certified ? PointOutcome::Kind::uncertified
+                     : exceeded ? PointOutcome::Kind::bound_exceeded
+                                : PointOutcome::Kind::ok;
           const auto number = [](double x) { return std::isnan(x) ? std::string() : format_number(x); };
           out.fields.push_back(row ? optional_field(row->c_sigma_bar) : std::string());
           out.fields.push_back(row ? optional_field(row->c_omega_bar) : std::string());
@@ -459,11 +472,12 @@ SweepResult compute_sweep(const std::string& path, const std::vector<Override>& 
           out.fields.push_back(number(r.metrics.l2_gain));
           out.fields.push_back(r.open_loop ? number(r.open_loop->l2_gain) : std::string());
           out.fields.push_back(number(r.metrics.peak_h1));
-          out.fields.push_back(certified ? "ok" : "uncertified");
+          out.fields.push_back(!certified ? "uncertified" : exceeded ? "bound_exceeded" : "ok");
           out.fields.push_back(number(r.metrics.peak_force));
           out.fields.push_back(number(r.metrics.peak_force / r.weight));
           out.fields.push_back(number(r.metrics.peak_moment));
           out.fields.push_back("1");
+          out.fields.push_back(number(r.metrics.dissipation_margin));
         } catch (const ScenarioError&) {
           throw;
         } catch (const Error& e) {
@@ -483,6 +497,7 @@ SweepResult compute_sweep(const std::string& path, const std::vector<Override>& 
     switch (o.kind) {
       case PointOutcome::Kind::ok: break;
       case PointOutcome::Kind::uncertified: ++result.uncertified; break;
+      case PointOutcome::Kind::bound_exceeded: ++result.bound_exceeded; break;
       case PointOutcome::Kind::no_gains: ++result.no_gains; break;
       case PointOutcome::Kind::integrator_failure:
         ++result.integrator_failures;
@@ -523,7 +538,7 @@ void run_sweep(const CommandOptions& options, unsigned jobs, const std::string& 
   if (o.shard.count > 1) summary << " (shard " << o.shard.index << "/" << o.shard.count << ")";
   summary << ", " << r.jobs << (r.jobs == 1 ? " thread" : " threads") << ", "
           << format_number(std::round(r.seconds * 1e3) / 1e3) << " s; " << r.uncertified << " uncertified, "
-          << r.no_gains << " without gains, " << r.integrator_failures << " integrator failures\n";
+          << r.bound_exceeded << " beyond their certificate's bound, " << r.no_gains << " without gains, " << r.integrator_failures << " integrator failures\n";
   for (const std::string& m : r.messages) summary << "warning: " << m << '\n';
   if (r.integrator_failures > 0)
     throw Error(ExitCode::numerical_failure, std::to_string(r.integrator_failures) +

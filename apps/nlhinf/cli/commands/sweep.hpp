@@ -21,7 +21,9 @@
 /// - Each point is `nlhinf run` without the time series: the closed loop and, with a gust and a
 ///   controller, its open-loop twin under the same gusts (*_open columns).
 /// - status: ok | uncertified (simulated, but the gains' certificate is not negative or the
-///   optimizing design missed its request: no L2-gain guarantee) | no_gains (the design found no
+///   optimizing design missed its request: no L2-gain guarantee) | bound_exceeded (certified, but
+///   the run broke the dissipation inequality of the normalized certificate, which the plant,
+///   sampling or saturation can do; dissipation_margin < −1e-6) | no_gains (the design found no
 ///   gains; numbers empty) | integrator_failure (numbers empty; exit 5 after the whole CSV is
 ///   written). bounded: 1 when the run reached the end of simulation.duration with a finite
 ///   state, 0 when its integration failed (a diverging loop), empty without gains.
@@ -70,6 +72,7 @@ struct SweepResult {
   std::size_t points = 0;  ///< in the whole sweep
   std::size_t integrator_failures = 0;
   std::size_t uncertified = 0;
+  std::size_t bound_exceeded = 0;  ///< certified, but the run broke the dissipation inequality
   std::size_t no_gains = 0;
   std::vector<std::string> messages;  ///< one per failed design or point (in point order)
   double seconds = 0;                 ///< wall time
