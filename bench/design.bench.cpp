@@ -1,6 +1,8 @@
 // Gain design (nlhinf::design, Sec. VII.D): the time of one complete design — start scan, SLSQP
 // (COBYLA when needed), polishing and the certification with 1000 sampled HJPDI states — for
-// every mode. Target: ≤ 10 ms each. Counters: `lambda_evals`, the certificate eigenvalue
+// every mode. Target: ≤ 10 ms each. Also the designs under implementation limits (min_gamma,
+// max_performance) and the price of the certificate, whose cost is that of the loop margins they
+// evaluate (counter `loop_evals`). Counters: `lambda_evals`, the certificate eigenvalue
 // evaluations per design; `certify_only` isolates the certification's share. The label names the
 // mode and the method that produced the gains (analytic_bounds, closed_form, slsqp, cobyla).
 //
@@ -103,6 +105,75 @@ void BM_certify_only(benchmark::State& state) {
   state.SetLabel(p.mode.name());
 }
 
+/// The physical loop and limits of a limited design for the shipped problem of a mode: F-16 modes
+/// 1 and 2 with 2 ms of delay margin; the Lynx hover at 100 Hz with 60 ms.
+LimitedProblem limited_for(ModeId mode) {
+  const DesignProblem p = problem_for(mode);
+  const bool hover = !(mode == ModeId::of<VelocityBodyRateMode>() || mode == ModeId::of<VelocityAttitudeMode>());
+  const MassPropertiesd body = hover ? lynx() : f16();
+  Trim<double> trim;
+  if (!hover) {
+    trim.velocity << 500, 20, 2;
+    if (mode == ModeId::of<VelocityBodyRateMode>()) trim.body_rate << 0.1, 0.1, 0.1;
+  }
+  const Normalizationd n = Normalizationd::create(body, trim, hover ? 715.0 : 500.0).value();
+  ImplementationLimits limits;
+  limits.min_delay_margin_s = hover ? 0.06 : 0.002;
+  limits.sample_rate_hz = hover ? 100.0 : 0.0;
+  return LimitedProblem{p, ControlGains<double>{n.gain_sigma(), n.gain_omega(), n.gain_omega_eps()},
+                        LoopModel{mode, body, trim, p.weights, Plantd::of(body)}, limits};
+}
+
+void report(benchmark::State& state, const LimitedDesignResult& r, ModeId mode) {
+  state.counters["loop_evals"] = r.loop_evaluations;
+  state.counters["gamma"] = r.weights.gamma;
+  state.counters["weight_scale"] = r.weight_scale;
+  state.counters["ok"] = r.status == DesignStatus::ok ? 1 : 0;
+  state.SetLabel(mode.name());
+}
+
+/// design_min_gamma / design_max_performance (design/within_limits.hpp); argument: the mode.
+void BM_min_gamma(benchmark::State& state) {
+  const ModeId mode = ModeId::at(static_cast<std::size_t>(state.range(0)));
+  const LimitedProblem p = limited_for(mode);
+  LimitedDesignResult r;
+  for (auto _ : state) {
+    r = design_min_gamma(p);
+    benchmark::DoNotOptimize(r);
+  }
+  report(state, r, mode);
+}
+void BM_max_performance(benchmark::State& state) {
+  const ModeId mode = ModeId::at(static_cast<std::size_t>(state.range(0)));
+  const LimitedProblem p = limited_for(mode);
+  LimitedDesignResult r;
+  for (auto _ : state) {
+    r = design_max_performance(p);
+    benchmark::DoNotOptimize(r);
+  }
+  report(state, r, mode);
+}
+
+/// The price of the certificate of a design row (certified_bandwidth_limit); argument: the mode.
+void BM_bandwidth_limit(benchmark::State& state) {
+  const ModeId mode = ModeId::at(static_cast<std::size_t>(state.range(0)));
+  const LimitedProblem p = limited_for(mode);
+  CertifiedBandwidthLimit l;
+  for (auto _ : state) {
+    l = certified_bandwidth_limit(p.problem, p.to_physical, p.model);
+    benchmark::DoNotOptimize(l);
+  }
+  state.counters["max_delay_margin_ms"] = l.max_delay_margin_s * 1e3;
+  state.SetLabel(mode.name());
+}
+
+/// The modes the limited designs apply to (a rate gain): velocity_body_rate, velocity_attitude, hover.
+void rate_modes(benchmark::internal::Benchmark* b) {
+  for (std::size_t i = 0; i < ModeId::count(); ++i)
+    if (has_certificate(ModeId::at(i)) && gains_used_by(ModeId::at(i)).c_omega) b->Arg(static_cast<int>(i));
+  b->Unit(benchmark::kMillisecond);
+}
+
 /// Every registered mode with a certificate (open_loop has nothing to design), by index: the same
 /// arguments 0-3 as before the registry.
 void modes(benchmark::internal::Benchmark* b) {
@@ -118,5 +189,8 @@ BENCHMARK(BM_min_energy)->Apply(modes);
 BENCHMARK(BM_max_convergence)->Apply(modes);
 BENCHMARK(BM_max_convergence_paper_energy)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_certify_only)->Apply(modes);
+BENCHMARK(BM_bandwidth_limit)->Apply(rate_modes);
+BENCHMARK(BM_min_gamma)->Apply(rate_modes);
+BENCHMARK(BM_max_performance)->Apply(rate_modes);
 
 BENCHMARK_MAIN();

@@ -80,14 +80,14 @@ set_tests_properties("package: a find_package(nlhinf) consumer builds and comput
                      PROPERTIES FIXTURES_REQUIRED nlhinf_installed LABELS package)
 
 # The flight-software example (examples/sampled_controller): nlhinf::nlhinf only, -fno-exceptions
-# -fno-rtti, the sampled-data controller in a fixed-rate 100 Hz loop; it checks its own results.
-add_test(NAME "package: examples/sampled_controller builds against the installed package and its 100 Hz loop converges"
+# -fno-rtti, the sampled-data controller in a fixed-rate 400 Hz loop; it checks its own results.
+add_test(NAME "package: examples/sampled_controller builds against the installed package and its 400 Hz loop (a certified design the hold can fly) converges"
          COMMAND "${CMAKE_CTEST_COMMAND}" --build-and-test
                  "${PROJECT_SOURCE_DIR}/examples/sampled_controller" "${package_work}/sampled_controller" ${build_options}
                  --build-options --fresh ${consumer_options}
                    "-DCMAKE_PREFIX_PATH=${package_prefix}" "-DNLHINF_EXPECTED_PREFIX=${package_prefix}"
                  --test-command sampled_controller)
-set_tests_properties("package: examples/sampled_controller builds against the installed package and its 100 Hz loop converges"
+set_tests_properties("package: examples/sampled_controller builds against the installed package and its 400 Hz loop (a certified design the hold can fly) converges"
                      PROPERTIES FIXTURES_REQUIRED nlhinf_installed LABELS package)
 
 add_test(NAME "package: an add_subdirectory(nlhinf) consumer builds and computes the F-16 certificate"
