@@ -74,9 +74,8 @@ int main() {
   // The certificate in the problem the design solved (normalized, Sec. VII.B): λ̄max < 0.
   const auto scales = Normalizationd::create(body.value(), trim, 500.0);
   if (!scales) return std::printf("normalization refused: %s\n", describe(scales.status())), 1;
-  const auto normalized = VelocityBodyRateModed::create(scales.value().normalize(body.value()),
-                                                         scales.value().normalize(trim), weights,
-                                                         scales.value().normalize(gains));
+  const auto normalized = VelocityBodyRateModed::create(
+      scales.value().normalize(body.value()), scales.value().normalize(trim), weights, scales.value().normalize(gains));
   if (!normalized) return std::printf("normalized mode refused: %s\n", describe(normalized.status())), 1;
   const double lambda_bar = normalized.value().certificate().lambda_max;
 

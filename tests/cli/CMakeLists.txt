@@ -67,7 +67,7 @@ function(nlhinf_cli_test name)
            COMMAND ${CMAKE_COMMAND} -DCASE=${case_file} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
 endfunction()
 
-set(_design_header "mode,design,gamma,rho_sigma,rho_omega,rho_eta,rho_u,c_sigma_bar,c_omega_bar,c_omega_eps_bar,c_eta_bar,c_sigma,c_omega,c_omega_eps,c_eta,bound_c_sigma_bar,bound_c_omega_bar,bound_c_omega_eps_bar,lambda_max,lambda_max_bar,J,feasible,delay_margin_s,crossover_rad_s,limits_met,max_certified_delay_margin_s,min_certified_crossover_rad_s,min_certified_sample_rate_hz,min_certified_c_omega_bar,min_certified_c_omega,weight_scale")
+set(_design_header "mode,design,gamma,rho_sigma,rho_omega,rho_eta,rho_u,c_sigma_bar,c_omega_bar,c_omega_eps_bar,c_eta_bar,c_sigma,c_omega,c_omega_eps,c_eta,bound_c_sigma_bar,bound_c_omega_bar,bound_c_omega_eps_bar,lambda_max,lambda_max_bar,J,feasible,delay_margin_s,crossover_rad_s,limits_met,max_certified_delay_margin_s,min_certified_crossover_rad_s,min_certified_sample_rate_hz,min_certified_c_omega_bar,min_certified_c_omega,weight_scale,certified_problem")
 set(_position ":[0-9]+:[0-9]+: ")
 
 # ---- command line ----------------------------------------------------------------------------

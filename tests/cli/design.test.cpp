@@ -177,7 +177,7 @@ TEST_CASE("design CSV: the docs/cli.md columns, in order, and one row") {
         "c_sigma,c_omega,c_omega_eps,c_eta,bound_c_sigma_bar,bound_c_omega_bar,bound_c_omega_eps_bar,lambda_max,"
         "lambda_max_bar,J,feasible,delay_margin_s,crossover_rad_s,limits_met,max_certified_delay_margin_s,"
         "min_certified_crossover_rad_s,min_certified_sample_rate_hz,min_certified_c_omega_bar,min_certified_c_omega,"
-        "weight_scale");
+        "weight_scale,certified_problem");
   REQUIRE(t.rows().size() == 1);
   CHECK(t.rows().front().at(16) == "inf");  // bound_c_omega_bar
   CHECK(t.rows().front().at(9).empty());    // c_omega_eps_bar: not used by mode 1

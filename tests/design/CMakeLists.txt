@@ -118,7 +118,10 @@ if(TARGET nlhinf_app)
     ARGS design ${_f16} STDERR "^$"
     CSV "delay_margin_s=^0\\.00129069" "crossover_rad_s=^1217\\.2" "limits_met=^$" "max_certified_delay_margin_s=^0\\.003521"
         "min_certified_crossover_rad_s=^446\\.1" "min_certified_sample_rate_hz=^223\\.1" "min_certified_c_omega_bar=^1\\.33458"
-        "min_certified_c_omega=^42298" "weight_scale=^$")
+        "min_certified_c_omega=^42298" "weight_scale=^$" "certified_problem=^normalized$")
+  nlhinf_design_cli_test("bounds in the physical problem: another certificate, another price (35 ms, 22.4 Hz for the F-16 in feet)"
+    ARGS design ${_f16} --set "controller.gains=\"physical\"" STDERR "^$"
+    CSV "certified_problem=^physical$" "feasible=^1$" "max_certified_delay_margin_s=^0\\.0350" "min_certified_sample_rate_hz=^22\\.4")
   nlhinf_design_cli_test("design of the hover: no floor under the certified bandwidth (inf, 0 Hz)"
     ARGS design ${_scenarios}/lynx_hover.toml STDERR "^$"
     CSV "max_certified_delay_margin_s=^inf$" "min_certified_sample_rate_hz=^0$" "min_certified_c_omega_bar=^0$")
@@ -159,4 +162,16 @@ if(TARGET nlhinf_app)
     CSV "feasible=^1$" "limits_met=^1$" "delay_margin_s=^0\\.065" "weight_scale=^[0-9.]+e-0[0-9]$"
     RERUN design ${_scenarios}/lynx_hover.toml --set "controller.design=\"max_performance\"" --set controller.min_delay_margin=0.06
           --set controller.sample_rate=100 COMPARE stdout)
+  # The shipped designs within the price: valid, certified, within their limits, and they fly.
+  foreach(scenario f16_largest_delay_margin f16_certified_400hz f16_velocity_attitude_largest_delay_margin
+                   lynx_hover_100hz multirotor_hover_100hz)
+    nlhinf_design_cli_test("check accepts the shipped scenario ${scenario}.toml, without a sample-rate warning"
+      ARGS check ${_scenarios}/${scenario}.toml STDOUT "^ok\n$" STDERR "^$")
+    nlhinf_design_cli_test("design of the shipped ${scenario}.toml: max_performance, certified, its limits met"
+      ARGS design ${_scenarios}/${scenario}.toml STDERR "^$"
+      CSV "design=^max_performance$" "feasible=^1$" "limits_met=^1$" "lambda_max_bar=^-" "weight_scale=^[0-9]")
+    nlhinf_design_cli_test("run of the shipped ${scenario}.toml (0.5 s): the dissipation inequality holds"
+      ARGS run ${_scenarios}/${scenario}.toml --set simulation.duration=0.5 -o @WORK@/run.csv
+      STDERR "dissipation \\(normalized\\): int z'z = [^\n]*: margin 0\\.[0-9]" FILES run.csv)
+  endforeach()
 endif()

@@ -88,7 +88,8 @@ TEST_CASE("certified rate gain: just above the infimum a design is certified, ju
   }
 }
 
-TEST_CASE("certified rate gain with Omega0 = 0 is m_s |Sigma0| gamma^2 rho_u^2 / (gamma^2 - rho_u^2) in modes 1 and 2") {
+TEST_CASE(
+    "certified rate gain with Omega0 = 0 is m_s |Sigma0| gamma^2 rho_u^2 / (gamma^2 - rho_u^2) in modes 1 and 2") {
   const DesignWeightsd w{2.5, 1.0, 1.0, 1.0, 0.8};
   const Trim<double> trim = trim_of(400, -30, 25, 0, 0, 0);
   const double expected = design_test::f16_body().mass() * trim.velocity.norm() * w.gamma * w.gamma * w.rho_u *
@@ -100,8 +101,8 @@ TEST_CASE("certified rate gain with Omega0 = 0 is m_s |Sigma0| gamma^2 rho_u^2 /
 }
 
 TEST_CASE("certified rate gain: no floor in hover, none for the velocity-only hover, NaN when gamma <= rho_u") {
-  const DesignProblem hover = design_test::problem(design_test::hover(), design_test::lynx_body(),
-                                                   trim_of(0, 0, 0, 0, 0, 0), 10);
+  const DesignProblem hover =
+      design_test::problem(design_test::hover(), design_test::lynx_body(), trim_of(0, 0, 0, 0, 0, 0), 10);
   CHECK(certified_rate_gain_infimum(hover) == 0);
   DesignProblem only = hover;
   only.mode = design_test::hover_velocity_only();
@@ -118,7 +119,9 @@ TEST_CASE("certified rate gain: no floor in hover, none for the velocity-only ho
   CHECK(limit.min_sample_rate_hz == 0);
 }
 
-TEST_CASE("bandwidth limit of a decoupled vehicle: the rate loop's pole p* = C*/(rho_u^2 Ixx), delay margin pi/(2p*), hold rate p*/2") {
+TEST_CASE(
+    "bandwidth limit of a decoupled vehicle: the rate loop's pole p* = C*/(rho_u^2 Ixx), delay margin pi/(2p*), hold "
+    "rate p*/2") {
   // Diagonal inertia and Ω0 = 0: the roll loop broken alone is L = p/s (the other loops close on
   // other axes), so its delay margin is exactly π/(2p); sampled, ω_{k+1} = (1 − pT) ω_k is stable
   // for pT < 2, stricter than the half-sample rule T/2 < π/(2p).
@@ -145,8 +148,8 @@ TEST_CASE("bandwidth limit of a decoupled vehicle: the rate loop's pole p* = C*/
 TEST_CASE("max certified delay margin is the supremum of a dense search over certified designs (F-16 modes 1 and 2)") {
   for (const DesignProblem& p : {design_test::f16_mode1(), design_test::f16_mode2()}) {
     const MassPropertiesd body = design_test::f16_body();
-    const Trim<double> trim = p.mode == design_test::velocity_body_rate() ? trim_of(500, 20, 2, 0.1, 0.1, 0.1)
-                                                                           : trim_of(500, 20, 2, 0, 0, 0);
+    const Trim<double> trim =
+        p.mode == design_test::velocity_body_rate() ? trim_of(500, 20, 2, 0.1, 0.1, 0.1) : trim_of(500, 20, 2, 0, 0, 0);
     const auto n = Normalizationd::create(body, trim, 500.0).value();
     const LoopModel model = physical_model(p.mode, body, trim, p.weights);
     const CertifiedBandwidthLimit limit = certified_bandwidth_limit(p, to_physical_factors(n), model);
@@ -207,7 +210,8 @@ TEST_CASE("zero-order hold: the sampled loop's spectral radius is the largest ro
   CHECK(std::isnan(zero_order_hold_spectral_radius(invalid, 0.01)));
 }
 
-TEST_CASE("implementation limits: the hold's half-sample lag counts against the delay margin, each limit judged alone") {
+TEST_CASE(
+    "implementation limits: the hold's half-sample lag counts against the delay margin, each limit judged alone") {
   LoopTiming t;
   t.delay_margin_s = 0.05;
   t.crossover_rad_s = 20;

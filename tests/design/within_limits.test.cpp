@@ -97,22 +97,26 @@ std::vector<double> log_grid(double center, double decades, int per_decade) {
 
 TEST_CASE("within limits: the force channels' margins do not depend on the moment gains, nor the moments' on C_sigma") {
   ImplementationLimits none;
-  const Case c = make_case(design_test::velocity_attitude(), design_test::f16_body(), trim_of(500, 20, 2, 0, 0, 0), 500,
-                           none);
+  const Case c =
+      make_case(design_test::velocity_attitude(), design_test::f16_body(), trim_of(500, 20, 2, 0, 0, 0), 500, none);
   const auto timing = [&](const ControlGains<double>& g, ChannelGroup group) {
     const ControlGains<double> phys{g.c_sigma * c.n.gain_sigma(), g.c_omega * c.n.gain_omega(),
                                     g.c_omega_eps * c.n.gain_omega_eps()};
     return loop_timing(linear_loop(c.problem.model, phys), 0, group);
   };
-  const LoopTiming f1 = timing({2.0, 3.0, 1.0}, ChannelGroup::forces), f2 = timing({2.0, 0.3, 5.0}, ChannelGroup::forces);
+  const LoopTiming f1 = timing({2.0, 3.0, 1.0}, ChannelGroup::forces),
+                   f2 = timing({2.0, 0.3, 5.0}, ChannelGroup::forces);
   CHECK(f1.delay_margin_s == Approx(f2.delay_margin_s).epsilon(1e-9));
   CHECK(f1.crossover_rad_s == Approx(f2.crossover_rad_s).epsilon(1e-9));
-  const LoopTiming m1 = timing({2.0, 3.0, 1.0}, ChannelGroup::moments), m2 = timing({0.02, 3.0, 1.0}, ChannelGroup::moments);
+  const LoopTiming m1 = timing({2.0, 3.0, 1.0}, ChannelGroup::moments),
+                   m2 = timing({0.02, 3.0, 1.0}, ChannelGroup::moments);
   CHECK(m1.delay_margin_s == Approx(m2.delay_margin_s).epsilon(1e-9));
   CHECK(m1.crossover_rad_s == Approx(m2.crossover_rad_s).epsilon(1e-9));
 }
 
-TEST_CASE("min_gamma and max_performance, F-16 mode 1 at the paper's trim with 2 ms of delay margin: the corner of a dense search") {
+TEST_CASE(
+    "min_gamma and max_performance, F-16 mode 1 at the paper's trim with 2 ms of delay margin: the corner of a dense "
+    "search") {
   ImplementationLimits limits;
   limits.min_delay_margin_s = 0.002;
   const Case c = make_case(design_test::velocity_body_rate(), design_test::f16_body(),
@@ -143,7 +147,8 @@ TEST_CASE("min_gamma and max_performance, F-16 mode 1 at the paper's trim with 2
     }
   best_gamma = std::min(best_gamma, reference_least_gamma(c.problem.problem, {sigmas.back(), omegas.back(), 0}));
   best_scale = std::max(best_scale, reference_largest_scale(c.problem.problem, {sigmas.back(), omegas.back(), 0}));
-  INFO("gamma " << g.weights.gamma << " vs grid " << best_gamma << "; scale " << s.weight_scale << " vs " << best_scale);
+  INFO("gamma " << g.weights.gamma << " vs grid " << best_gamma << "; scale " << s.weight_scale << " vs "
+                << best_scale);
   CHECK(g.weights.gamma <= best_gamma * (1 + 1e-5));
   CHECK(s.weight_scale >= best_scale * (1 - 1e-5));
   // And the design is the grid's corner to the grid's resolution (1 % in each gain).
@@ -151,7 +156,9 @@ TEST_CASE("min_gamma and max_performance, F-16 mode 1 at the paper's trim with 2
   CHECK(s.weight_scale <= best_scale * (1 + 0.05));
 }
 
-TEST_CASE("max_performance, Lynx hover at 100 Hz with 60 ms of delay margin: certified, limits met, and no point of a dense moment-gain grid does better") {
+TEST_CASE(
+    "max_performance, Lynx hover at 100 Hz with 60 ms of delay margin: certified, limits met, and no point of a dense "
+    "moment-gain grid does better") {
   ImplementationLimits limits;
   limits.min_delay_margin_s = 0.06;
   limits.sample_rate_hz = 100;

@@ -279,7 +279,9 @@ TEST_CASE("MetricsRecorder as the sink of a run: the metrics of the trajectory (
   CHECK(m.max_quaternion_drift < 1e-12);
 }
 
-TEST_CASE("MetricsRecorder: the dissipation margin is 1 - int z'z / (gamma^2 int d'd + 2 E_bar(x(0))), NaN without a storage") {
+TEST_CASE(
+    "MetricsRecorder: the dissipation margin is 1 - int z'z / (gamma^2 int d'd + 2 E_bar(x(0))), NaN without a "
+    "storage") {
   const Design d = f16_design();
   using Loop = sim::ClosedLoop<Mode1, sim::NoGust<double>>;
   const auto loop = make_loop<Mode1>(d, sim::NoGust<double>());
@@ -300,11 +302,13 @@ TEST_CASE("MetricsRecorder: the dissipation margin is 1 - int z'z / (gamma^2 int
   // Without x(0) (the one-argument recorder) or a storage function (open loop): NaN.
   CHECK(std::isnan(sim::MetricsRecorder<Loop>(loop).finish(x, 1).dissipation_margin));
   const auto open = make_loop<OpenLoop>(d, sim::NoGust<double>());
-  CHECK(std::isnan(sim::MetricsRecorder<decltype(open)>(open, open.trim_state()).finish(open.trim_state(), 1)
-                       .dissipation_margin));
+  CHECK(std::isnan(
+      sim::MetricsRecorder<decltype(open)>(open, open.trim_state()).finish(open.trim_state(), 1).dissipation_margin));
 }
 
-TEST_CASE("MetricsRecorder from x(0) != 0: the certified F-16 loop satisfies the dissipation inequality, with an L2 gain above gamma") {
+TEST_CASE(
+    "MetricsRecorder from x(0) != 0: the certified F-16 loop satisfies the dissipation inequality, with an L2 gain "
+    "above gamma") {
   // From rest away from the trim the transient's z energy is not bounded by gamma^2 int d'd alone
   // (the L2 gain exceeds gamma), but the inequality with 2 E_bar(x(0)) holds (Theorem 1, Eq. 5).
   const Design d = f16_design();

@@ -41,12 +41,10 @@ struct Choices;
 
 template <>
 struct Choices<DesignMethod> {
-  static constexpr Choice<DesignMethod> table[] = {{"given", DesignMethod::given},
-                                                   {"bounds", DesignMethod::bounds},
-                                                   {"min_energy", DesignMethod::min_energy},
-                                                   {"max_convergence", DesignMethod::max_convergence},
-                                                   {"min_gamma", DesignMethod::min_gamma},
-                                                   {"max_performance", DesignMethod::max_performance}};
+  static constexpr Choice<DesignMethod> table[] = {
+      {"given", DesignMethod::given},           {"bounds", DesignMethod::bounds},
+      {"min_energy", DesignMethod::min_energy}, {"max_convergence", DesignMethod::max_convergence},
+      {"min_gamma", DesignMethod::min_gamma},   {"max_performance", DesignMethod::max_performance}};
 };
 template <>
 struct Choices<GainUnits> {

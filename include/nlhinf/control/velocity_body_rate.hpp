@@ -219,7 +219,7 @@ class VelocityBodyRateMode : public ModeData<Scalar> {
       return detail::symmetric_eigen_system(q).values(0);
     };
     const Scalar scale = (m * trim.velocity.norm() + n.norm()) / k;  // C* ≤ this (wᵀQw > 0 beyond it)
-    if (!(scale > Scalar(0))) return Scalar(0);                     // Σ0 = 0 and Ω0 = 0: any Cω > 0
+    if (!(scale > Scalar(0))) return Scalar(0);                      // Σ0 = 0 and Ω0 = 0: any Cω > 0
     Scalar lo(0), hi = scale;
     while (!(least(hi) > Scalar(0)) && hi < std::numeric_limits<Scalar>::max() / Scalar(4)) hi *= Scalar(2);
     for (int i = 0; i < 200 && hi - lo > Scalar(4) * std::numeric_limits<Scalar>::epsilon() * hi; ++i) {

@@ -44,7 +44,7 @@ template <int K, class Scalar, int N>
     return out;
   } else {
     const int n = static_cast<int>(m.rows());  // N, or the runtime size of a dynamic matrix
-    Scalar norm(0);  // ‖M‖₁
+    Scalar norm(0);                            // ‖M‖₁
     for (int j = 0; j < n; ++j) {
       Scalar column(0);
       for (int i = 0; i < n; ++i) {

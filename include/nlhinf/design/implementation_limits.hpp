@@ -26,7 +26,7 @@ namespace nlhinf {
 
 /// Limits a design must meet; the defaults ask nothing.
 struct ImplementationLimits {
-  double min_delay_margin_s = 0;                                       ///< every loop-at-a-time delay margin ≥ this
+  double min_delay_margin_s = 0;                                         ///< every loop-at-a-time delay margin ≥ this
   double max_crossover_rad_s = std::numeric_limits<double>::infinity();  ///< every channel's crossover ≤ this
   double sample_rate_hz = 0;  ///< f_s of the zero-order hold; 0 = the continuous law
 
@@ -73,15 +73,14 @@ inline constexpr int max_hold_delay_samples = 48;
 /// the held-input discretization over t, core/matrix_exponential.hpp), and the state
 /// [x_k; u_{k−1}; …; u_{k−d−1}] evolves linearly. < 1: stable. NaN for an invalid loop or period,
 /// or a delay of more than max_hold_delay_samples samples.
-[[nodiscard]] inline double zero_order_hold_spectral_radius(const analysis::LinearLoop<double>& loop,
-                                                            double period) {
+[[nodiscard]] inline double zero_order_hold_spectral_radius(const analysis::LinearLoop<double>& loop, double period) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   if (!loop.valid() || !(period > 0) || !std::isfinite(period)) return nan;
   const int n = loop.states();
   const int inputs = analysis::loop_channels;
   const double tau = loop.delay;
   const int d = static_cast<int>(std::floor(tau / period));
-  const double delta = tau - d * period;  // in [0, T)
+  const double delta = tau - d * period;       // in [0, T)
   if (d > max_hold_delay_samples) return nan;  // not evaluated: the state would grow past ~300
   const int size = n + inputs * (d + 1);
   const Eigen::MatrixXd a = loop.a.topLeftCorner(n, n);
@@ -111,10 +110,10 @@ inline constexpr int max_hold_delay_samples = 48;
 /// `nlhinf margins` prints them), and its stability, continuous and (when sampled) behind the hold.
 struct LoopTiming {
   double delay_margin_s = std::numeric_limits<double>::infinity();  ///< min over the six channels
-  int delay_channel = -1;                                            ///< the channel setting it (−1: none)
-  double crossover_rad_s = 0;                                        ///< max over the channels (0: none)
-  int crossover_channel = -1;                                        ///< the channel setting it (−1: none)
-  bool stable = false;                      ///< the continuous loop (with its delay) is stable
+  int delay_channel = -1;                                           ///< the channel setting it (−1: none)
+  double crossover_rad_s = 0;                                       ///< max over the channels (0: none)
+  int crossover_channel = -1;                                       ///< the channel setting it (−1: none)
+  bool stable = false;                                              ///< the continuous loop (with its delay) is stable
   double hold_spectral_radius = std::numeric_limits<double>::quiet_NaN();  ///< sampled only
 };
 
@@ -129,8 +128,7 @@ enum class ChannelGroup { all, forces, moments };
                                             const analysis::MarginOptions<double>& options = {}) {
   LoopTiming t;
   if (!loop.valid()) return t;
-  t.stable = loop.delay > 0 ? analysis::closed_loop_stable(loop, options)
-                            : analysis::spectral_abscissa(loop) < 0;
+  t.stable = loop.delay > 0 ? analysis::closed_loop_stable(loop, options) : analysis::spectral_abscissa(loop) < 0;
   const int first = group == ChannelGroup::moments ? 3 : 0;
   const int last = group == ChannelGroup::forces ? 3 : analysis::loop_channels;
   for (int c = first; c < last; ++c) {

@@ -49,14 +49,14 @@ struct LimitedProblem {
 
 /// Search settings; the defaults are the documented ones.
 struct LimitedDesignOptions {
-  int search_points_per_decade = 30;  ///< margins' grid density during the search (the result: 300)
-  double gain_tolerance = 1e-5;       ///< relative width of each frontier bisection
-  double objective_tolerance = 1e-10; ///< relative width of each γ / s bisection
-  double back_off = 1e-6;             ///< the result steps this much (relative) inside the certified side
-  int scan_per_decade = 2;            ///< frontier and Cωε scans
-  int scan_decades_down = 10;         ///< below the bounds solution's gain
-  int scan_decades_up = 2;            ///< above it
-  int golden_steps = 16;              ///< Cωε refinement along the frontier
+  int search_points_per_decade = 30;   ///< margins' grid density during the search (the result: 300)
+  double gain_tolerance = 1e-5;        ///< relative width of each frontier bisection
+  double objective_tolerance = 1e-10;  ///< relative width of each γ / s bisection
+  double back_off = 1e-6;              ///< the result steps this much (relative) inside the certified side
+  int scan_per_decade = 2;             ///< frontier and Cωε scans
+  int scan_decades_down = 10;          ///< below the bounds solution's gain
+  int scan_decades_up = 2;             ///< above it
+  int golden_steps = 16;               ///< Cωε refinement along the frontier
 };
 
 /// The outcome of a design under limits.
@@ -64,12 +64,12 @@ struct LimitedDesignResult {
   DesignStatus status = DesignStatus::invalid_problem;
   Status problem_status = Status::ok;
   ControlGains<double> gains;  ///< the problem's units; those the mode does not use are 0
-  DesignWeightsd weights;      ///< effective: the designed γ (min_gamma) or the scaled ρσ, ρω, ρη (max_performance)
-  double weight_scale = 1;     ///< s (max_performance), 1 for min_gamma
+  DesignWeightsd weights;   ///< effective: the designed γ (min_gamma) or the scaled ρσ, ρω, ρη (max_performance)
+  double weight_scale = 1;  ///< s (max_performance), 1 for min_gamma
   double lambda_max = std::numeric_limits<double>::quiet_NaN();  ///< the certificate at gains and weights
-  LoopTiming timing;           ///< the gains' loop, full frequency grid
-  bool limits_met = false;     ///< judge(timing, limits).met()
-  int loop_evaluations = 0;    ///< margins evaluations of the search
+  LoopTiming timing;                                             ///< the gains' loop, full frequency grid
+  bool limits_met = false;                                       ///< judge(timing, limits).met()
+  int loop_evaluations = 0;                                      ///< margins evaluations of the search
 };
 
 namespace detail {
@@ -252,8 +252,9 @@ enum class LimitedObjective { min_gamma, max_performance };
       const double c_sigma = g.c_sigma;
       ControlGains<double> probe{c_sigma, 0.0, 0.0};
       // min_gamma: e = ½ρηπ² − kCωε² < 0 needs Cωε > π ρu sqrt(ρη) whatever γ (k < ½ρu⁻²).
-      const double eps_floor =
-          objective == LimitedObjective::min_gamma ? Constantsd::pi() * p.weights.rho_u * std::sqrt(p.weights.rho_eta) : 0.0;
+      const double eps_floor = objective == LimitedObjective::min_gamma
+                                   ? Constantsd::pi() * p.weights.rho_u * std::sqrt(p.weights.rho_eta)
+                                   : 0.0;
       double warm = 0;
       const auto at = [&](double eps, double& rate) {
         probe.c_omega_eps = eps;

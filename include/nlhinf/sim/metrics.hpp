@@ -2,8 +2,8 @@
 /// @file
 /// The metrics of one simulated run, computed exactly as `nlhinf run` and `nlhinf sweep` print
 /// them (docs/simulation.md, "Outputs and metrics"): rms h1, the L2 gain of ERRATA 14 and the
-/// dissipation inequality it comes from, peaks over the output times, the final state. Real-time grade (no heap), so an embedding user computes
-/// them as the tool does.
+/// dissipation inequality it comes from, peaks over the output times, the final state. Real-time grade (no heap), so an
+/// embedding user computes them as the tool does.
 
 #include <algorithm>
 #include <cmath>

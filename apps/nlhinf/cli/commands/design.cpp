@@ -157,8 +157,7 @@ LimitedDesignResult limited_design(const Scenario& s, const DesignProblem& norma
   const ControllerSpec& c = s.controller;
   const Normalizationd& n = s.normalization;
   const LimitedProblem problem{normalized, ControlGains<double>{n.gain_sigma(), n.gain_omega(), n.gain_omega_eps()},
-                               LoopModel{c.mode, s.vehicle.body, s.trim.trim, c.weights, s.plant.plant},
-                               limits_of(s)};
+                               LoopModel{c.mode, s.vehicle.body, s.trim.trim, c.weights, s.plant.plant}, limits_of(s)};
   const bool min_gamma = c.design == DesignMethod::min_gamma;
   const LimitedDesignResult r = min_gamma ? design_min_gamma(problem) : design_max_performance(problem);
   switch (r.status) {
@@ -166,25 +165,27 @@ LimitedDesignResult limited_design(const Scenario& s, const DesignProblem& norma
     case DesignStatus::infeasible: break;
     case DesignStatus::invalid_problem:
       throw ScenarioError({Diagnostic{s.where("controller.mode"), "controller.mode",
-                                      "design = \"" + std::string(name_of(c.design)) + "\" needs a mode with a rate "
-                                      "gain (" + describe(r.problem_status) + ")"}});
+                                      "design = \"" + std::string(name_of(c.design)) +
+                                          "\" needs a mode with a rate "
+                                          "gain (" +
+                                          describe(r.problem_status) + ")"}});
     case DesignStatus::optimizer_failed:
     case DesignStatus::certification_failed:
       throw Error(ExitCode::numerical_failure, located(s, "controller.design") + describe(r.status));
   }
   const std::string equation = mode_info(c.mode).certificate_name;
-  const std::string at = "rho_sigma = " + format_number(c.weights.rho_sigma) + ", rho_omega = " +
-                         format_number(c.weights.rho_omega) + ", rho_eta = " + format_number(c.weights.rho_eta) +
-                         ", rho_u = " + format_number(c.weights.rho_u);
+  const std::string at =
+      "rho_sigma = " + format_number(c.weights.rho_sigma) + ", rho_omega = " + format_number(c.weights.rho_omega) +
+      ", rho_eta = " + format_number(c.weights.rho_eta) + ", rho_u = " + format_number(c.weights.rho_u);
   if (min_gamma) {
     infeasible.push_back(located(s, limit_key(s)) + "no gains meeting the implementation limits are certified by " +
-                         equation + " at any gamma up to 1e6 rho_u (design min_gamma at " + at +
-                         ", normalized units)");
+                         equation + " at any gamma up to 1e6 rho_u (design min_gamma at " + at + ", normalized units)");
   } else {
-    infeasible.push_back(located(s, limit_key(s)) + "no weight scale s > 0 certifies gains meeting the "
-                         "implementation limits (design max_performance, " + equation + " at gamma = " +
-                         format_number(c.weights.gamma) + ", rho_u = " + format_number(c.weights.rho_u) +
-                         ", normalized units)");
+    infeasible.push_back(located(s, limit_key(s)) +
+                         "no weight scale s > 0 certifies gains meeting the "
+                         "implementation limits (design max_performance, " +
+                         equation + " at gamma = " + format_number(c.weights.gamma) +
+                         ", rho_u = " + format_number(c.weights.rho_u) + ", normalized units)");
   }
   DesignWeightsd far = c.weights;
   if (min_gamma) far.gamma = 1e6 * c.weights.rho_u;
@@ -198,8 +199,7 @@ LimitedDesignResult limited_design(const Scenario& s, const DesignProblem& norma
                               ? "and needs at least " + short_number(price.min_sample_rate_hz) + " Hz"
                               : std::string("so no sample rate leaves it controller.min_delay_margin")) +
                          " (docs/gain-design.md#the-price-of-the-certificate)");
-  infeasible.push_back("the row printed is the best point found, " + gains_text(c.mode, r.gains) +
-                       " (feasible = 0)");
+  infeasible.push_back("the row printed is the best point found, " + gains_text(c.mode, r.gains) + " (feasible = 0)");
   return r;
 }
 
@@ -207,14 +207,13 @@ LimitedDesignResult limited_design(const Scenario& s, const DesignProblem& norma
 
 const std::vector<std::string>& design_columns() {
   static const std::vector<std::string> columns{
-      "mode",       "design",         "gamma",       "rho_sigma",         "rho_omega",         "rho_eta",
-      "rho_u",      "c_sigma_bar",    "c_omega_bar", "c_omega_eps_bar",   "c_eta_bar",         "c_sigma",
-      "c_omega",    "c_omega_eps",    "c_eta",       "bound_c_sigma_bar", "bound_c_omega_bar", "bound_c_omega_eps_bar",
-      "lambda_max", "lambda_max_bar", "J",           "feasible",
+      "mode", "design", "gamma", "rho_sigma", "rho_omega", "rho_eta", "rho_u", "c_sigma_bar", "c_omega_bar",
+      "c_omega_eps_bar", "c_eta_bar", "c_sigma", "c_omega", "c_omega_eps", "c_eta", "bound_c_sigma_bar",
+      "bound_c_omega_bar", "bound_c_omega_eps_bar", "lambda_max", "lambda_max_bar", "J", "feasible",
       // The design's loop and the price of the certificate (docs/gain-design.md).
       "delay_margin_s", "crossover_rad_s", "limits_met", "max_certified_delay_margin_s",
       "min_certified_crossover_rad_s", "min_certified_sample_rate_hz", "min_certified_c_omega_bar",
-      "min_certified_c_omega", "weight_scale"};
+      "min_certified_c_omega", "weight_scale", "certified_problem"};
   return columns;
 }
 
@@ -237,12 +236,11 @@ CertifiedBandwidthLimit price_at(const Scenario& scenario, const DesignWeightsd&
   if (!has_certificate(c.mode)) return {};
   const Normalizationd& n = s.normalization;
   const bool normalized = designs_in_normalized_units(c);
-  const DesignProblem problem = normalized
-                                    ? problem_of(s, n.normalize(s.vehicle.body), n.normalize(s.trim.trim))
-                                    : problem_of(s, s.vehicle.body, s.trim.trim);
-  const ControlGains<double> factors =
-      normalized ? ControlGains<double>{n.gain_sigma(), n.gain_omega(), n.gain_omega_eps()}
-                 : ControlGains<double>{1.0, 1.0, 1.0};
+  const DesignProblem problem = normalized ? problem_of(s, n.normalize(s.vehicle.body), n.normalize(s.trim.trim))
+                                           : problem_of(s, s.vehicle.body, s.trim.trim);
+  const ControlGains<double> factors = normalized
+                                           ? ControlGains<double>{n.gain_sigma(), n.gain_omega(), n.gain_omega_eps()}
+                                           : ControlGains<double>{1.0, 1.0, 1.0};
   const LoopModel model{c.mode, s.vehicle.body, s.trim.trim, c.weights, s.plant.plant};
   return certified_bandwidth_limit(problem, factors, model, limits_of(s).min_delay_margin_s);
 }
@@ -260,7 +258,7 @@ std::string sample_rate_warning(const Scenario& s, const CertifiedBandwidthLimit
   if (c.min_delay_margin) text += " with controller.min_delay_margin = " + format_number(*c.min_delay_margin) + " s";
   text += ": it needs " +
           (std::isfinite(limit.min_sample_rate_hz) ? "at least " + short_number(limit.min_sample_rate_hz) + " Hz"
-                                                    : std::string("more delay margin than any has")) +
+                                                   : std::string("more delay margin than any has")) +
           " (the certificate's least rate gain gives a crossover of at least " +
           short_number(limit.min_crossover_rad_s) + " rad/s and a delay margin of at most " +
           short_number(limit.max_delay_margin_s) + " s, docs/gain-design.md#the-price-of-the-certificate)";
@@ -285,10 +283,13 @@ void time_design(const Scenario& s, DesignRow& row) {
   row.limit_failures.clear();
   if (!row.limits.any()) return;
   const LimitVerdict v = judge(t, row.limits);
-  const std::string certified = " at gamma = " + format_number(row.weights.gamma) + ", rho_u = " +
-                                format_number(row.weights.rho_u) + " (" + mode_info(c.mode).certificate_name + ", " +
+  const std::string certified = " at gamma = " + format_number(row.weights.gamma) +
+                                ", rho_u = " + format_number(row.weights.rho_u) + " (" +
+                                mode_info(c.mode).certificate_name + ", " +
                                 (designs_in_normalized_units(c) ? "normalized" : "physical") + " units)";
-  const auto channel = [](int i) { return i >= 0 ? std::string(" (loop ") + control_channel_name(i) + ")" : std::string(); };
+  const auto channel = [](int i) {
+    return i >= 0 ? std::string(" (loop ") + control_channel_name(i) + ")" : std::string();
+  };
   if (!v.stable)
     row.limit_failures.push_back(located(s, "controller") +
                                  "the design's linearized loop is not stable: no margin or limit applies to it");
@@ -296,8 +297,8 @@ void time_design(const Scenario& s, DesignRow& row) {
     const char* key = c.min_delay_margin ? "controller.min_delay_margin" : "controller.sample_rate";
     std::string need = short_number(row.limits.required_delay_margin_s()) + " s";
     if (c.min_delay_margin && c.sample_rate)
-      need += " (" + format_number(*c.min_delay_margin) + " s + half a sample at " + format_number(*c.sample_rate) +
-              " Hz)";
+      need +=
+          " (" + format_number(*c.min_delay_margin) + " s + half a sample at " + format_number(*c.sample_rate) + " Hz)";
     else if (c.sample_rate)
       need += " (half a sample at " + format_number(*c.sample_rate) + " Hz)";
     std::string text = located(s, key) + "the design's smallest loop-at-a-time delay margin is " +
@@ -441,7 +442,8 @@ CsvTable design_table(const DesignRow& r) {
                  r.limit ? format_number(r.limit->min_sample_rate_hz) : std::string(),
                  format_optional(r.limit_c_omega_bar),
                  format_optional(r.limit_c_omega),
-                 format_optional(r.weight_scale)});
+                 format_optional(r.weight_scale),
+                 r.gains == GainUnits::normalized ? "normalized" : "physical"});
   return table;
 }
 

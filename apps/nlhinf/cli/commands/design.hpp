@@ -59,7 +59,7 @@ struct DesignRow {
   std::optional<LoopTiming> timing;
   std::optional<CertifiedBandwidthLimit> limit;
   std::optional<double> limit_c_omega_bar, limit_c_omega;  ///< C*, normalized and physical (rate gain used)
-  ImplementationLimits limits;                            ///< those of the scenario
+  ImplementationLimits limits;                             ///< those of the scenario
   /// The limits the design misses, one message line each: exit 4 for a computed design (after
   /// the row is written), a warning for design = "given" (an analysis) and in `run`.
   std::vector<std::string> limit_failures;

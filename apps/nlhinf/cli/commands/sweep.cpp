@@ -248,11 +248,22 @@ class ProgressLine {
 }  // namespace
 
 const std::vector<std::string>& sweep_columns() {
-  static const std::vector<std::string> columns{
-      "seed",       "design",      "c_sigma_bar",      "c_omega_bar",  "rms_h1",
-      "rms_h1_bar", "rms_h1_open", "l2_gain",          "l2_gain_open", "max_h1",
-      "status",     "peak_force",  "peak_load_factor", "peak_moment",  "bounded",
-      "dissipation_margin"};
+  static const std::vector<std::string> columns{"seed",
+                                                "design",
+                                                "c_sigma_bar",
+                                                "c_omega_bar",
+                                                "rms_h1",
+                                                "rms_h1_bar",
+                                                "rms_h1_open",
+                                                "l2_gain",
+                                                "l2_gain_open",
+                                                "max_h1",
+                                                "status",
+                                                "peak_force",
+                                                "peak_load_factor",
+                                                "peak_moment",
+                                                "bounded",
+                                                "dissipation_margin"};
   return columns;
 }
 
@@ -538,7 +549,8 @@ void run_sweep(const CommandOptions& options, unsigned jobs, const std::string& 
   if (o.shard.count > 1) summary << " (shard " << o.shard.index << "/" << o.shard.count << ")";
   summary << ", " << r.jobs << (r.jobs == 1 ? " thread" : " threads") << ", "
           << format_number(std::round(r.seconds * 1e3) / 1e3) << " s; " << r.uncertified << " uncertified, "
-          << r.bound_exceeded << " beyond their certificate's bound, " << r.no_gains << " without gains, " << r.integrator_failures << " integrator failures\n";
+          << r.bound_exceeded << " beyond their certificate's bound, " << r.no_gains << " without gains, "
+          << r.integrator_failures << " integrator failures\n";
   for (const std::string& m : r.messages) summary << "warning: " << m << '\n';
   if (r.integrator_failures > 0)
     throw Error(ExitCode::numerical_failure, std::to_string(r.integrator_failures) +
