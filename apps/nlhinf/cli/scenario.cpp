@@ -868,6 +868,11 @@ void validate_controller(Reader& r, Scenario& s, bool trim_ok) {
     r.missing("controller.beta", "a number < 0; design = \"min_energy\" minimizes J subject to lambda_max(M) <= beta");
   } else if (c.design == DesignMethod::max_convergence && !r.present("controller.energy")) {
     r.missing("controller.energy", "a number > 0; design = \"max_convergence\" minimizes lambda_max(M) at J = energy");
+  } else if (designs_weights(c.design) && !used.c_omega) {
+    r.problem("controller.design", "design = \"" + std::string(name_of(c.design)) +
+                                       "\" needs a mode with a moment loop: " + mode_name +
+                                       " leaves the rate and attitude free, so its loop cannot meet an implementation "
+                                       "limit (choose hover, velocity_attitude or velocity_body_rate)");
   } else if (designs_weights(c.design) && !r.present("controller.min_delay_margin") &&
              !r.present("controller.max_crossover") && !r.present("controller.sample_rate")) {
     r.problem("controller.design",
