@@ -133,26 +133,19 @@ void report(benchmark::State& state, const LimitedDesignResult& r, ModeId mode) 
 }
 
 /// design_min_gamma / design_max_performance (design/within_limits.hpp); argument: the mode.
-void BM_min_gamma(benchmark::State& state) {
+template <LimitedDesignResult (*Design)(const LimitedProblem&, const LimitedDesignOptions&)>
+void BM_limited(benchmark::State& state) {
   const ModeId mode = ModeId::at(static_cast<std::size_t>(state.range(0)));
   const LimitedProblem p = limited_for(mode);
   LimitedDesignResult r;
   for (auto _ : state) {
-    r = design_min_gamma(p);
+    r = Design(p, LimitedDesignOptions{});
     benchmark::DoNotOptimize(r);
   }
   report(state, r, mode);
 }
-void BM_max_performance(benchmark::State& state) {
-  const ModeId mode = ModeId::at(static_cast<std::size_t>(state.range(0)));
-  const LimitedProblem p = limited_for(mode);
-  LimitedDesignResult r;
-  for (auto _ : state) {
-    r = design_max_performance(p);
-    benchmark::DoNotOptimize(r);
-  }
-  report(state, r, mode);
-}
+void BM_min_gamma(benchmark::State& state) { BM_limited<design_min_gamma>(state); }
+void BM_max_performance(benchmark::State& state) { BM_limited<design_max_performance>(state); }
 
 /// The price of the certificate of a design row (certified_bandwidth_limit); argument: the mode.
 void BM_bandwidth_limit(benchmark::State& state) {

@@ -22,17 +22,7 @@ namespace {
 
 constexpr double kPi = 3.141592653589793;
 
-/// λmax of the certificate of `mode` at these gains and weights (the mode class's own).
-double lambda_max(const DesignProblem& p, const DesignWeightsd& w, const ControlGains<double>& g) {
-  return visit_mode(p.mode, [&](auto tag) {
-    using M = typename decltype(tag)::template type<double>;
-    if constexpr (ModeProperties<M>::has_certificate) {
-      return M::create(p.body, p.trim, w, g).value().certificate().lambda_max;
-    } else {
-      return 0.0;
-    }
-  });
-}
+using design_test::lambda;
 
 DesignWeightsd with_performance(const DesignWeightsd& w, double rho_sigma, double rho_omega, double rho_eta) {
   DesignWeightsd out = w;
@@ -51,7 +41,7 @@ bool any_certified(const DesignProblem& p, double c_omega) {
         const double cs = scale * std::pow(10.0, i / 10.0);
         for (double ce : {1e-9, 1e-6, 1e-3, 1e-1}) {
           const ControlGains<double> g{cs, c_omega, gains_used_by(p.mode).c_omega_eps ? ce * scale : 0.0};
-          if (lambda_max(p, with_performance(p.weights, rs, rw, 1e-12), g) < 0) return true;
+          if (lambda(p, with_performance(p.weights, rs, rw, 1e-12), g) < 0) return true;
           if (!gains_used_by(p.mode).c_omega_eps) break;
         }
       }
@@ -82,7 +72,7 @@ TEST_CASE("certified rate gain: just above the infimum a design is certified, ju
     REQUIRE(c > 0);
     // Above: tiny performance weights and a velocity gain of the rate gain's size certify it.
     const ControlGains<double> above{c, c * (1 + 1e-6), gains_used_by(p.mode).c_omega_eps ? 1e-9 * c : 0.0};
-    CHECK(lambda_max(p, with_performance(p.weights, 1e-12, 1e-12, 1e-20), above) < 0);
+    CHECK(lambda(p, with_performance(p.weights, 1e-12, 1e-12, 1e-20), above) < 0);
     // Below: nothing in four decades of weights, eight of velocity gain, four of attitude gain.
     CHECK_FALSE(any_certified(p, c * (1 - 1e-6)));
   }
@@ -164,10 +154,8 @@ TEST_CASE("max certified delay margin is the supremum of a dense search over cer
                                      attitude ? other * 1e-3 * rate * limit.rate_gain : 0.0};
         // Certified with some weights (tiny ones; Cω > C* is all it takes, Cωε small beside the excess).
         INFO("rate " << rate << " other " << other);
-        REQUIRE(lambda_max(p, with_performance(p.weights, 1e-20, 1e-20, 1e-40), g) < 0);
-        const ControlGains<double> physical{g.c_sigma * n.gain_sigma(), g.c_omega * n.gain_omega(),
-                                            g.c_omega_eps * n.gain_omega_eps()};
-        const double margin = loop_timing(linear_loop(model, physical)).delay_margin_s;
+        REQUIRE(lambda(p, with_performance(p.weights, 1e-20, 1e-20, 1e-40), g) < 0);
+        const double margin = loop_timing(linear_loop(model, physical_gains(g, to_physical_factors(n)))).delay_margin_s;
         CHECK(margin <= limit.max_delay_margin_s * (1 + 1e-9));
         best_here = std::max(best_here, margin);
       }

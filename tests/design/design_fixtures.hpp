@@ -72,6 +72,12 @@ inline DesignProblem lynx_hover(ModeId mode = hover()) {
 inline double lambda(const DesignProblem& p, double cs, double cw, double ce = 0) {
   return nlhinf::certificate_lambda_max(p, ControlGains<double>{cs, cw, ce});
 }
+/// The same at other weights w (the problem's γ, ρ's replaced).
+inline double lambda(const DesignProblem& p, const DesignWeightsd& w, const ControlGains<double>& g) {
+  DesignProblem q = p;
+  q.weights = w;
+  return nlhinf::certificate_lambda_max(q, g);
+}
 
 /// Minimum of a unimodal function on [a, b] by golden-section search (to a relative 1e-12 of the bracket).
 inline double golden_minimize(const std::function<double(double)>& f, double a, double b, double* fmin = nullptr) {

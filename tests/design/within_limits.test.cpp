@@ -32,17 +32,7 @@ Case make_case(ModeId mode, const MassPropertiesd& body, const Trim<double>& tri
               n};
 }
 
-/// λmax of the mode class's certificate.
-double lambda(const DesignProblem& p, const DesignWeightsd& w, const ControlGains<double>& g) {
-  return visit_mode(p.mode, [&](auto tag) {
-    using M = typename decltype(tag)::template type<double>;
-    if constexpr (ModeProperties<M>::has_certificate) {
-      return M::create(p.body, p.trim, w, g).value().certificate().lambda_max;
-    } else {
-      return 1.0;
-    }
-  });
-}
+using design_test::lambda;
 
 /// The test's own objectives: plain bisections on the certificate (γ on a log scale, s likewise).
 double reference_least_gamma(const DesignProblem& p, const ControlGains<double>& g) {
@@ -78,8 +68,7 @@ double reference_largest_scale(const DesignProblem& p, const ControlGains<double
 }
 
 bool admissible(const Case& c, const ControlGains<double>& g, ChannelGroup group) {
-  const ControlGains<double> phys{g.c_sigma * c.n.gain_sigma(), g.c_omega * c.n.gain_omega(),
-                                  g.c_omega_eps * c.n.gain_omega_eps()};
+  const ControlGains<double> phys = physical_gains(g, c.problem.to_physical);
   analysis::MarginOptions<double> coarse;
   coarse.points_per_decade = 30;
   const LoopTiming t = loop_timing(linear_loop(c.problem.model, phys), c.problem.limits.sample_rate_hz, group, coarse);
@@ -100,8 +89,7 @@ TEST_CASE("within limits: the force channels' margins do not depend on the momen
   const Case c =
       make_case(design_test::velocity_attitude(), design_test::f16_body(), trim_of(500, 20, 2, 0, 0, 0), 500, none);
   const auto timing = [&](const ControlGains<double>& g, ChannelGroup group) {
-    const ControlGains<double> phys{g.c_sigma * c.n.gain_sigma(), g.c_omega * c.n.gain_omega(),
-                                    g.c_omega_eps * c.n.gain_omega_eps()};
+    const ControlGains<double> phys = physical_gains(g, c.problem.to_physical);
     return loop_timing(linear_loop(c.problem.model, phys), 0, group);
   };
   const LoopTiming f1 = timing({2.0, 3.0, 1.0}, ChannelGroup::forces),

@@ -101,10 +101,7 @@ struct CertifiedBandwidthLimit {
   const GainSet used = gains_used_by(problem.mode);
   const double small = limiting_gain_fraction * out.rate_gain;
   out.limiting_gains = ControlGains<double>{used.c_sigma ? small : 0.0, out.rate_gain, used.c_omega_eps ? small : 0.0};
-  const ControlGains<double> physical{out.limiting_gains.c_sigma * to_physical.c_sigma,
-                                      out.limiting_gains.c_omega * to_physical.c_omega,
-                                      out.limiting_gains.c_omega_eps * to_physical.c_omega_eps};
-  const analysis::LinearLoop<double> loop = linear_loop(model, physical);
+  const analysis::LinearLoop<double> loop = linear_loop(model, physical_gains(out.limiting_gains, to_physical));
   const LoopTiming timing = loop_timing(loop);
   out.max_delay_margin_s = timing.delay_margin_s;
   out.delay_channel = timing.delay_channel;

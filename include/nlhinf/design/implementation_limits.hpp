@@ -40,6 +40,13 @@ struct ImplementationLimits {
   }
 };
 
+/// Gains scaled gain by gain: a problem's gains times the factors that take them to physical ones
+/// (Normalization::gain_sigma(), gain_omega(), gain_omega_eps() for the normalized problem).
+[[nodiscard]] inline ControlGains<double> physical_gains(const ControlGains<double>& g,
+                                                         const ControlGains<double>& to_physical) noexcept {
+  return {g.c_sigma * to_physical.c_sigma, g.c_omega * to_physical.c_omega, g.c_omega_eps * to_physical.c_omega_eps};
+}
+
 /// A physical loop to evaluate gains on: the mode, the vehicle and trim it was designed for, its
 /// weights, and the plant it flies (the true vehicle, actuators, delay).
 struct LoopModel {

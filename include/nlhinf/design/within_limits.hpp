@@ -87,9 +87,8 @@ class FrontierSearch {
   /// Whether the channels of `group` meet the limits with these (problem-unit) gains.
   bool admissible(const ControlGains<double>& g, ChannelGroup group) {
     ++evaluations_;
-    const ControlGains<double> phys{g.c_sigma * p_.to_physical.c_sigma, g.c_omega * p_.to_physical.c_omega,
-                                    g.c_omega_eps * p_.to_physical.c_omega_eps};
-    const LoopTiming t = loop_timing(linear_loop(p_.model, phys), p_.limits.sample_rate_hz, group, coarse_);
+    const LoopTiming t =
+        loop_timing(linear_loop(p_.model, physical_gains(g, p_.to_physical)), p_.limits.sample_rate_hz, group, coarse_);
     return judge(t, p_.limits).met();
   }
 
@@ -328,11 +327,8 @@ enum class LimitedObjective { min_gamma, max_performance };
   }
   if (objective == LimitedObjective::min_gamma && r.status != DesignStatus::ok) r.weights.gamma = checked.weights.gamma;
   r.lambda_max = lambda_at(p, r.weights, r.gains);
-  const ControlGains<double> phys{r.gains.c_sigma * lp.to_physical.c_sigma, r.gains.c_omega * lp.to_physical.c_omega,
-                                  r.gains.c_omega_eps * lp.to_physical.c_omega_eps};
-  LoopModel model = lp.model;
-  model.weights.gamma = r.weights.gamma;  // the law does not depend on γ or the ρ's besides ρu
-  r.timing = loop_timing(linear_loop(model, phys), lp.limits.sample_rate_hz);
+  // The law depends on ρu alone of the weights, so the model's loop is the designed one.
+  r.timing = loop_timing(linear_loop(lp.model, physical_gains(r.gains, lp.to_physical)), lp.limits.sample_rate_hz);
   r.limits_met = judge(r.timing, lp.limits).met();
   if (r.status == DesignStatus::ok && (!(r.lambda_max < 0) || !r.limits_met)) r.status = DesignStatus::infeasible;
   return r;

@@ -26,6 +26,11 @@ bool designs_in_normalized_units(const ControllerSpec& c) {
          c.design == DesignMethod::max_convergence || designs_weights(c.design);
 }
 
+/// The factors taking normalized gains to physical ones (Eq. 58, ERRATA 10 for Cωε).
+ControlGains<double> gain_scales(const Normalizationd& n) {
+  return ControlGains<double>{n.gain_sigma(), n.gain_omega(), n.gain_omega_eps()};
+}
+
 /// λmax of the mode's certificate; the scenario was validated, so a refusal is a bug.
 double lambda_max_of(const DesignProblem& p, const ControlGains<double>& g) {
   const double lambda = certificate_lambda_max(p, g);
@@ -156,7 +161,7 @@ LimitedDesignResult limited_design(const Scenario& s, const DesignProblem& norma
                                    std::vector<std::string>& infeasible) {
   const ControllerSpec& c = s.controller;
   const Normalizationd& n = s.normalization;
-  const LimitedProblem problem{normalized, ControlGains<double>{n.gain_sigma(), n.gain_omega(), n.gain_omega_eps()},
+  const LimitedProblem problem{normalized, gain_scales(n),
                                LoopModel{c.mode, s.vehicle.body, s.trim.trim, c.weights, s.plant.plant}, limits_of(s)};
   const bool min_gamma = c.design == DesignMethod::min_gamma;
   const LimitedDesignResult r = min_gamma ? design_min_gamma(problem) : design_max_performance(problem);
@@ -229,20 +234,17 @@ ImplementationLimits limits_of(const Scenario& s) {
 CertifiedBandwidthLimit certificate_price(const Scenario& s) { return price_at(s, s.controller.weights); }
 
 namespace {
-CertifiedBandwidthLimit price_at(const Scenario& scenario, const DesignWeightsd& w) {
-  Scenario s = scenario;
-  s.controller.weights = w;
+CertifiedBandwidthLimit price_at(const Scenario& s, const DesignWeightsd& w) {
   const ControllerSpec& c = s.controller;
   if (!has_certificate(c.mode)) return {};
   const Normalizationd& n = s.normalization;
   const bool normalized = designs_in_normalized_units(c);
-  const DesignProblem problem = normalized ? problem_of(s, n.normalize(s.vehicle.body), n.normalize(s.trim.trim))
-                                           : problem_of(s, s.vehicle.body, s.trim.trim);
-  const ControlGains<double> factors = normalized
-                                           ? ControlGains<double>{n.gain_sigma(), n.gain_omega(), n.gain_omega_eps()}
-                                           : ControlGains<double>{1.0, 1.0, 1.0};
-  const LoopModel model{c.mode, s.vehicle.body, s.trim.trim, c.weights, s.plant.plant};
-  return certified_bandwidth_limit(problem, factors, model, limits_of(s).min_delay_margin_s);
+  DesignProblem problem = normalized ? problem_of(s, n.normalize(s.vehicle.body), n.normalize(s.trim.trim))
+                                     : problem_of(s, s.vehicle.body, s.trim.trim);
+  problem.weights = w;
+  const LoopModel model{c.mode, s.vehicle.body, s.trim.trim, w, s.plant.plant};
+  return certified_bandwidth_limit(problem, normalized ? gain_scales(n) : ControlGains<double>{1.0, 1.0, 1.0}, model,
+                                   limits_of(s).min_delay_margin_s);
 }
 }  // namespace
 
