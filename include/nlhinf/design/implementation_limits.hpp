@@ -21,6 +21,7 @@
 #include "nlhinf/core/matrix_exponential.hpp"
 #include "nlhinf/core/plant.hpp"
 #include "nlhinf/core/weights.hpp"
+#include "nlhinf/design/channel_crossovers.hpp"
 
 namespace nlhinf {
 
@@ -139,13 +140,21 @@ enum class ChannelGroup { all, forces, moments };
   const int first = group == ChannelGroup::moments ? 3 : 0;
   const int last = group == ChannelGroup::forces ? 3 : analysis::loop_channels;
   for (int c = first; c < last; ++c) {
-    const analysis::LoopMargins<double> m = analysis::channel_margins(loop, c, options);
-    if (!std::isnan(t.delay_margin_s) && !(m.delay_margin_s >= t.delay_margin_s)) {  // smaller, or NaN (then kept)
-      t.delay_margin_s = m.delay_margin_s;
+    double delay_margin = 0, crossover = 0;
+    if (const ChannelCrossovers exact = channel_crossovers(loop, c); exact.evaluated) {
+      delay_margin = exact.delay_margin_s;
+      crossover = exact.crossover_rad_s;
+    } else {  // a delayed loop (not rational) or a failed eigenvalue solve: the frequency grid
+      const analysis::LoopMargins<double> m = analysis::channel_margins(loop, c, options);
+      delay_margin = m.delay_margin_s;
+      crossover = m.crossover_rad_s;
+    }
+    if (!std::isnan(t.delay_margin_s) && !(delay_margin >= t.delay_margin_s)) {  // smaller, or NaN (then kept)
+      t.delay_margin_s = delay_margin;
       t.delay_channel = c;
     }
-    if (m.crossover_rad_s > t.crossover_rad_s) {
-      t.crossover_rad_s = m.crossover_rad_s;
+    if (crossover > t.crossover_rad_s) {
+      t.crossover_rad_s = crossover;
       t.crossover_channel = c;
     }
   }
