@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include <nlhinf/design/within_limits.hpp>
@@ -196,4 +197,66 @@ TEST_CASE("within limits: invalid problems are refused with the core's reason") 
   const LimitedDesignResult r = design_max_performance(c.problem);
   CHECK(r.status == DesignStatus::invalid_problem);
   CHECK(r.problem_status != Status::ok);
+}
+
+TEST_CASE(
+    "max_performance, F-16 velocity_attitude at the paper's trim with 2 ms of delay margin: certified, limits met, and "
+    "no point of a dense moment-gain grid does better") {
+  ImplementationLimits limits;
+  limits.min_delay_margin_s = 0.002;
+  const Case c =
+      make_case(design_test::velocity_attitude(), design_test::f16_body(), trim_of(500, 20, 2, 0, 0, 0), 500, limits);
+  const LimitedDesignResult s = design_max_performance(c.problem);
+  REQUIRE(s.status == DesignStatus::ok);
+  CHECK(s.limits_met);
+  CHECK(s.timing.delay_margin_s >= 0.002);
+  CHECK(s.lambda_max < 0);
+  // 10 per decade over ±1 decade in C_omega and C_omega_eps, at the design's C_sigma.
+  double best = 0;
+  for (double w : log_grid(s.gains.c_omega, 1.0, 10))
+    for (double e : log_grid(s.gains.c_omega_eps, 1.0, 10)) {
+      const ControlGains<double> g{s.gains.c_sigma, w, e};
+      if (!admissible(c, g, ChannelGroup::moments)) continue;
+      best = std::max(best, reference_largest_scale(c.problem.problem, g));
+    }
+  INFO("scale " << s.weight_scale << " vs grid " << best);
+  CHECK(best > 0);
+  CHECK(s.weight_scale >= best * (1 - 1e-5));
+  CHECK(s.weight_scale <= best * 1.5);
+}
+
+TEST_CASE(
+    "within limits: the bracketed search closes smooth, kinked and on-the-root brackets to the tolerance, in few "
+    "probes") {
+  using detail::Probe;
+  struct Function {
+    const char* name;
+    double root;
+    double (*value)(double);  // ≥ 0 on the good side x < root
+  };
+  const Function functions[] = {{"smooth", 0.7, [](double x) { return std::exp(-x) - std::exp(-0.7); }},
+                                // Two slopes 1e6 apart, as λmax where two eigenvalues cross.
+                                {"kinked", 0.3, [](double x) { return x < 0.3 ? 1e-6 * (0.3 - x) : 0.3 - x; }},
+                                // Zero on the root itself, and on the bad side (not good): λmax = 0 is not certified.
+                                {"flat after the root", 0.45, [](double x) { return x < 0.45 ? 0.45 - x : 0.0; }}};
+  for (const Function& f : functions) {
+    for (bool logarithmic : {false, true}) {
+      INFO(f.name << (logarithmic ? " (log)" : ""));
+      int probes = 0;
+      const auto at = [&](double x) {
+        ++probes;
+        const double v = f.value(x);
+        return Probe::of(x < f.root, v);
+      };
+      double good = 0.01, bad = 1.0;
+      detail::shrink_bracket(good, at(good), bad, at(bad), logarithmic, 1e-10, 300, at);
+      CHECK(good < f.root);
+      CHECK(bad >= f.root);
+      CHECK(bad - good <= 1e-10 * bad);
+      // Bisection needs 34 probes from this bracket (38 in log x); the bound is that plus the 8
+      // probes the estimate may waste and one per extra run. Smooth: superlinear.
+      CHECK(probes <= 48);
+      if (std::string(f.name) == "smooth") CHECK(probes <= 14);
+    }
+  }
 }

@@ -19,9 +19,10 @@
 /// Phase and delay margins then follow margins.hpp's definitions.
 ///
 /// Part of nlhinf::design: noexcept, allocation-free (fixed-maximum-size Eigen types), not
-/// real-time (a complex eigenvalue problem of up to 64 × 64, margins.hpp's shifted QR).
+/// real-time (an eigenvalue problem of up to 64 × 64).
 
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
 #include <cmath>
@@ -124,61 +125,110 @@ struct ScalarLoop {
   return out;
 }
 
+using HamiltonianMatrix =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 2 * max_reduced_states, 2 * max_reduced_states>;
+using HamiltonianEigenvalues = Eigen::Matrix<std::complex<double>, Eigen::Dynamic, 1, 0, 2 * max_reduced_states, 1>;
+
+/// The eigenvalues of H = [F, b bᵀ; −c cᵀ, −Fᵀ]: Eigen's real Francis iteration, and where it does
+/// not converge (it stalls on some of these matrices, whose eigenvalues come in ±λ, ±λ̄
+/// quadruples) margins.hpp's complex shifted QR. False when neither converges.
+[[nodiscard]] inline bool hamiltonian_eigenvalues(const ScalarLoop& s, HamiltonianEigenvalues& values) noexcept {
+  const int m = s.states();
+  HamiltonianMatrix h(2 * m, 2 * m);
+  h.topLeftCorner(m, m) = s.f;
+  h.topRightCorner(m, m) = s.b * s.b.transpose();
+  h.bottomLeftCorner(m, m) = -s.c * s.c.transpose();
+  h.bottomRightCorner(m, m) = -s.f.transpose();
+  const Eigen::EigenSolver<HamiltonianMatrix> solver(h, false);
+  if (solver.info() == Eigen::Success) {
+    values = solver.eigenvalues();
+    return true;
+  }
+  constexpr int max_h = 2 * max_reduced_states;
+  analysis::detail::ComplexSquare<double, max_h> complex_h = h.cast<std::complex<double>>();
+  analysis::detail::ComplexColumn<double, max_h> complex_values;
+  if (!analysis::detail::eigenvalues_in_place<double, max_h>(complex_h, complex_values)) return false;
+  values = complex_values;
+  return true;
+}
+
 }  // namespace detail
 
-/// The gain crossovers of channel `channel` (0 … 5) of `loop`, which must be delay-free (with a
-/// delay the loop-at-a-time loop is not rational: evaluated stays false, use
-/// analysis::channel_margins).
-[[nodiscard]] inline ChannelCrossovers channel_crossovers(const analysis::LinearLoop<double>& input,
-                                                          int channel) noexcept {
-  ChannelCrossovers out;
-  if (!input.valid() || input.delay != 0 || channel < 0 || channel >= analysis::loop_channels) return out;
-  const analysis::LinearLoop<double> loop = analysis::balanced(input);
-  const detail::ScalarLoop s = detail::scalar_loop(loop, channel);
-  const int m = s.states();
-  out.evaluated = true;
-  if (m == 0 || !(s.b.norm() > 0) || !(s.c.norm() > 0)) return out;  // L_i ≡ 0
-  constexpr int max_h = 2 * detail::max_reduced_states;
-  analysis::detail::ComplexSquare<double, max_h> h(2 * m, 2 * m);
-  h.topLeftCorner(m, m) = s.f.cast<std::complex<double>>();
-  h.topRightCorner(m, m) = (s.b * s.b.transpose()).cast<std::complex<double>>();
-  h.bottomLeftCorner(m, m) = (-s.c * s.c.transpose()).cast<std::complex<double>>();
-  h.bottomRightCorner(m, m) = (-s.f.transpose()).cast<std::complex<double>>();
-  // margins.hpp's shifted QR: Eigen's real Francis iteration stalls on some of these matrices
-  // (the eigenvalues come in ±λ, ±λ̄ quadruples).
-  analysis::detail::ComplexColumn<double, max_h> eigenvalues;
-  if (!analysis::detail::eigenvalues_in_place<double, max_h>(h, eigenvalues)) {
-    out.evaluated = false;
+/// A delay-free loop prepared for the exact crossovers of its channels and its stability: balanced
+/// (analysis::balanced) once for all of them.
+class ExactLoop {
+ public:
+  /// Not valid() for an invalid loop or one with a delay (its loop-at-a-time loops are not
+  /// rational: use analysis::channel_margins).
+  explicit ExactLoop(const analysis::LinearLoop<double>& loop) noexcept
+      : loop_(analysis::balanced(loop)), valid_(loop.valid() && loop.delay == 0) {}
+
+  [[nodiscard]] bool valid() const noexcept { return valid_; }
+
+  /// The gain crossovers of channel `channel` (0 … 5).
+  [[nodiscard]] ChannelCrossovers channel(int channel) const noexcept {
+    ChannelCrossovers out;
+    if (!valid_ || channel < 0 || channel >= analysis::loop_channels) return out;
+    const detail::ScalarLoop s = detail::scalar_loop(loop_, channel);
+    const int m = s.states();
+    out.evaluated = true;
+    if (m == 0 || !(s.b.norm() > 0) || !(s.c.norm() > 0)) return out;  // L_i ≡ 0
+    detail::HamiltonianEigenvalues eigenvalues;
+    if (!detail::hamiltonian_eigenvalues(s, eigenvalues)) {
+      out.evaluated = false;
+      return out;
+    }
+    const double pi = Constants<double>::pi();
+    for (Eigen::Index e = 0; e < eigenvalues.size(); ++e) {
+      const std::complex<double> lambda = eigenvalues(e);
+      if (!(lambda.imag() > 0) || !(std::abs(lambda.real()) <= 1e-6 * std::abs(lambda))) continue;
+      double w = lambda.imag(), value = 0, slope = 0;
+      std::complex<double> l;
+      bool ok = s.log_modulus(w, value, slope, l);
+      for (int iteration = 0; ok && iteration < 8 && std::abs(value) > 1e-15; ++iteration) {
+        if (!(slope != 0)) break;  // a tangency: |L| = 1 to second order already
+        double step = value / slope;
+        if (std::abs(step) > 0.1 * w) step = step > 0 ? 0.1 * w : -0.1 * w;  // stay near the candidate
+        w -= step;
+        ok = s.log_modulus(w, value, slope, l);
+      }
+      if (!ok || !(w > 0) || !(std::abs(value) <= 1e-9)) continue;  // not a crossover
+      ++out.count;
+      const double pm = analysis::detail::wrap_degrees(180.0 + std::arg(l) * Constants<double>::degrees_per_radian());
+      if (pm < out.phase_margin_deg) {
+        out.phase_margin_deg = pm;
+        out.crossover_rad_s = w;
+      }
+      const double dm = analysis::detail::wrap_positive_radians(pi + std::arg(l)) / w;
+      if (dm < out.delay_margin_s) {
+        out.delay_margin_s = dm;
+        out.delay_crossover_rad_s = w;
+      }
+    }
     return out;
   }
-  const double pi = Constants<double>::pi();
-  for (Eigen::Index e = 0; e < eigenvalues.size(); ++e) {
-    const std::complex<double> lambda = eigenvalues(e);
-    if (!(lambda.imag() > 0) || !(std::abs(lambda.real()) <= 1e-6 * std::abs(lambda))) continue;
-    double w = lambda.imag(), value = 0, slope = 0;
-    std::complex<double> l;
-    bool ok = s.log_modulus(w, value, slope, l);
-    for (int iteration = 0; ok && iteration < 8 && std::abs(value) > 1e-15; ++iteration) {
-      if (!(slope != 0)) break;  // a tangency: |L| = 1 to second order already
-      double step = value / slope;
-      if (std::abs(step) > 0.1 * w) step = step > 0 ? 0.1 * w : -0.1 * w;  // stay near the candidate
-      w -= step;
-      ok = s.log_modulus(w, value, slope, l);
-    }
-    if (!ok || !(w > 0) || !(std::abs(value) <= 1e-9)) continue;  // not a crossover
-    ++out.count;
-    const double pm = analysis::detail::wrap_degrees(180.0 + std::arg(l) * Constants<double>::degrees_per_radian());
-    if (pm < out.phase_margin_deg) {
-      out.phase_margin_deg = pm;
-      out.crossover_rad_s = w;
-    }
-    const double dm = analysis::detail::wrap_positive_radians(pi + std::arg(l)) / w;
-    if (dm < out.delay_margin_s) {
-      out.delay_margin_s = dm;
-      out.delay_crossover_rad_s = w;
-    }
+
+  /// max Re λ(A + B K), as analysis::spectral_abscissa (whose solver it falls back on); NaN when
+  /// not valid().
+  [[nodiscard]] double spectral_abscissa() const noexcept {
+    if (!valid_) return std::numeric_limits<double>::quiet_NaN();
+    const int n = loop_.states();
+    detail::ReducedMatrix closed(n, n);
+    closed = loop_.a + loop_.b * loop_.k;
+    const Eigen::EigenSolver<detail::ReducedMatrix> solver(closed, false);
+    if (solver.info() != Eigen::Success) return analysis::spectral_abscissa(loop_);
+    return solver.eigenvalues().real().maxCoeff();
   }
-  return out;
+
+ private:
+  analysis::LinearLoop<double> loop_;
+  bool valid_ = false;
+};
+
+/// ExactLoop(loop).channel(channel): the gain crossovers of one channel of a delay-free loop.
+[[nodiscard]] inline ChannelCrossovers channel_crossovers(const analysis::LinearLoop<double>& loop,
+                                                          int channel) noexcept {
+  return ExactLoop(loop).channel(channel);
 }
 
 }  // namespace nlhinf

@@ -115,7 +115,8 @@ inline constexpr int max_hold_delay_samples = 48;
 }
 
 /// The timing of a loop: its smallest loop-at-a-time delay margin, its largest crossover (as
-/// `nlhinf margins` prints them), and its stability, continuous and (when sampled) behind the hold.
+/// `nlhinf margins` prints them, to its grid's refinement), and its stability, continuous and (when
+/// sampled) behind the hold.
 struct LoopTiming {
   double delay_margin_s = std::numeric_limits<double>::infinity();  ///< min over the six channels
   int delay_channel = -1;                                           ///< the channel setting it (−1: none)
@@ -130,20 +131,23 @@ enum class ChannelGroup { all, forces, moments };
 
 /// The timing of `loop` over the channels of `group`; the hold's spectral radius when
 /// `sample_rate_hz` > 0. Stable: A + BK Hurwitz and, with a delay, the delay below the
-/// all-channel delay margin (analysis::closed_loop_stability).
+/// all-channel delay margin (analysis::closed_loop_stability). A delay-free loop's crossovers are
+/// exact (design/channel_crossovers.hpp; `options` unused); a delayed loop's come from
+/// analysis::channel_margins on the grid of `options` (the loop-at-a-time loop is not rational).
 [[nodiscard]] inline LoopTiming loop_timing(const analysis::LinearLoop<double>& loop, double sample_rate_hz = 0,
                                             ChannelGroup group = ChannelGroup::all,
                                             const analysis::MarginOptions<double>& options = {}) {
   LoopTiming t;
   if (!loop.valid()) return t;
-  t.stable = loop.delay > 0 ? analysis::closed_loop_stable(loop, options) : analysis::spectral_abscissa(loop) < 0;
+  const ExactLoop exact(loop);  // delay-free: the crossovers exactly, stability from A + BK
+  t.stable = exact.valid() ? exact.spectral_abscissa() < 0 : analysis::closed_loop_stable(loop, options);
   const int first = group == ChannelGroup::moments ? 3 : 0;
   const int last = group == ChannelGroup::forces ? 3 : analysis::loop_channels;
   for (int c = first; c < last; ++c) {
     double delay_margin = 0, crossover = 0;
-    if (const ChannelCrossovers exact = channel_crossovers(loop, c); exact.evaluated) {
-      delay_margin = exact.delay_margin_s;
-      crossover = exact.crossover_rad_s;
+    if (const ChannelCrossovers crossovers = exact.channel(c); crossovers.evaluated) {
+      delay_margin = crossovers.delay_margin_s;
+      crossover = crossovers.crossover_rad_s;
     } else {  // a delayed loop (not rational) or a failed eigenvalue solve: the frequency grid
       const analysis::LoopMargins<double> m = analysis::channel_margins(loop, c, options);
       delay_margin = m.delay_margin_s;
