@@ -5,7 +5,7 @@
 nlhinf_add_catch_test(design_unit
   SOURCES symmetric.test.cpp certificate_structure.test.cpp certify.test.cpp problem.test.cpp
           min_energy.test.cpp max_convergence.test.cpp bandwidth_limit.test.cpp channel_crossovers.test.cpp
-          riccati.test.cpp
+          riccati.test.cpp hinf_norm.test.cpp
           within_limits.test.cpp
   LIBRARIES nlhinf::design)
 
