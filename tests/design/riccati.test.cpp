@@ -14,6 +14,8 @@
 
 #include <nlhinf/design/riccati.hpp>
 
+#include "design_fixtures.hpp"
+
 using namespace nlhinf;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
@@ -136,4 +138,38 @@ TEST_CASE("riccati: invalid data are refused") {
   CHECK(solve_riccati(scalar(std::nan("")), scalar(-1), scalar(1)).status == RiccatiStatus::invalid_input);
   CHECK(solve_riccati(scalar(1), scalar(-1), scalar(INFINITY)).status == RiccatiStatus::invalid_input);
   CHECK(std::string(describe(RiccatiStatus::no_stabilizing)).find("imaginary axis") != std::string::npos);
+}
+
+TEST_CASE("riccati: the H-infinity problem at the trim (Eq. 15, B1 = B2) is solvable exactly for gamma > rho_u") {
+  // In every mode the disturbance enters as the control does (g1 = g2), so for γ > ρu the H∞
+  // Riccati AᵀX + XA + (γ⁻² − ρu⁻²) X B Bᵀ X + Q = 0 is an LQR Riccati with weight (ρu⁻² − γ⁻²)⁻¹
+  // on u: solvable, B = diag(m_s⁻¹ I, I_M⁻¹) being invertible. At γ ≤ ρu it is not: A has modes
+  // on the imaginary axis (−S(Ω0) on σ, the free rigid body) that h1 sees, and a disturbance at
+  // such a frequency must be cancelled by u, so ‖z‖ ≥ ρu ‖d‖. gamma_min = ρu, not attained.
+  for (const DesignProblem& p : {design_test::f16_mode1(), design_test::lynx_mode1()}) {
+    const Linearization<double> lin = linearize(p.body, p.trim);
+    const Eigen::MatrixXd a = lin.a, b = lin.b2;
+    REQUIRE((lin.b1 - lin.b2).norm() == 0);
+    Eigen::MatrixXd q = Eigen::MatrixXd::Zero(6, 6);  // h1² = ½ρσ m_s σᵀσ + ½ρω ωᵀ I_M ω (Eq. 21)
+    q.topLeftCorner(3, 3) = 0.5 * p.weights.rho_sigma * p.body.mass() * Eigen::Matrix3d::Identity();
+    q.bottomRightCorner(3, 3) = 0.5 * p.weights.rho_omega * p.body.inertia();
+    double on_axis = 1e300;
+    for (const auto& l : eigenvalues(a)) on_axis = std::min(on_axis, std::abs(l.real()));
+    CHECK(on_axis < 1e-12);
+    const double ru = p.weights.rho_u;
+    const auto solve = [&](double gamma) {
+      return solve_riccati(a, (1 / (gamma * gamma) - 1 / (ru * ru)) * b * b.transpose(), q);
+    };
+    for (double factor : {1 + 1e-3, 1.1, 2.0, 1e3}) {
+      INFO("gamma / rho_u = " << factor);
+      const RiccatiSolution s = solve(factor * ru);
+      REQUIRE(s.ok());
+      CHECK(s.residual < 1e-12);
+      CHECK(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(s.x).eigenvalues().minCoeff() > 0);
+    }
+    for (double factor : {1.0, 1 - 1e-3, 0.5}) {
+      INFO("gamma / rho_u = " << factor);
+      CHECK_FALSE(solve(factor * ru).ok());
+    }
+  }
 }
