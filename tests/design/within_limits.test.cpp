@@ -83,6 +83,20 @@ std::vector<double> log_grid(double center, double decades, int per_decade) {
   return out;
 }
 
+/// The largest scale (reference_largest_scale) over the admissible points of a dense grid of
+/// (Cω, Cωε) around `gains` — 10 per decade over ±1 decade — at its Cσ (the velocity loop's own
+/// frontier); 0 when no point is admissible.
+double best_scale_on_moment_grid(const Case& c, const ControlGains<double>& gains) {
+  double best = 0;
+  for (double w : log_grid(gains.c_omega, 1.0, 10))
+    for (double e : log_grid(gains.c_omega_eps, 1.0, 10)) {
+      const ControlGains<double> g{gains.c_sigma, w, e};
+      if (!admissible(c, g, ChannelGroup::moments)) continue;
+      best = std::max(best, reference_largest_scale(c.problem.problem, g));
+    }
+  return best;
+}
+
 }  // namespace
 
 TEST_CASE("within limits: the force channels' margins do not depend on the moment gains, nor the moments' on C_sigma") {
@@ -161,15 +175,7 @@ TEST_CASE(
   CHECK(s.weight_scale > 0);
   // The paper's weights (s = 1) are far out of reach: min_gamma at them is infeasible.
   CHECK(design_min_gamma(c.problem).status == DesignStatus::infeasible);
-  // Dense grid of (C_omega, C_omega_eps) around the design, 10 per decade over ±1 decade, with
-  // the design's C_sigma (the velocity loop's own frontier).
-  double best = 0;
-  for (double w : log_grid(s.gains.c_omega, 1.0, 10))
-    for (double e : log_grid(s.gains.c_omega_eps, 1.0, 10)) {
-      const ControlGains<double> g{s.gains.c_sigma, w, e};
-      if (!admissible(c, g, ChannelGroup::moments)) continue;
-      best = std::max(best, reference_largest_scale(c.problem.problem, g));
-    }
+  const double best = best_scale_on_moment_grid(c, s.gains);
   INFO("scale " << s.weight_scale << " vs grid " << best);
   CHECK(s.weight_scale >= best * (1 - 1e-5));
   CHECK(s.weight_scale <= best * 1.5);  // the grid's spacing is 26 % in each gain
@@ -211,14 +217,7 @@ TEST_CASE(
   CHECK(s.limits_met);
   CHECK(s.timing.delay_margin_s >= 0.002);
   CHECK(s.lambda_max < 0);
-  // 10 per decade over ±1 decade in C_omega and C_omega_eps, at the design's C_sigma.
-  double best = 0;
-  for (double w : log_grid(s.gains.c_omega, 1.0, 10))
-    for (double e : log_grid(s.gains.c_omega_eps, 1.0, 10)) {
-      const ControlGains<double> g{s.gains.c_sigma, w, e};
-      if (!admissible(c, g, ChannelGroup::moments)) continue;
-      best = std::max(best, reference_largest_scale(c.problem.problem, g));
-    }
+  const double best = best_scale_on_moment_grid(c, s.gains);
   INFO("scale " << s.weight_scale << " vs grid " << best);
   CHECK(best > 0);
   CHECK(s.weight_scale >= best * (1 - 1e-5));

@@ -129,9 +129,29 @@ using HamiltonianMatrix =
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 2 * max_reduced_states, 2 * max_reduced_states>;
 using HamiltonianEigenvalues = Eigen::Matrix<std::complex<double>, Eigen::Dynamic, 1, 0, 2 * max_reduced_states, 1>;
 
-/// The eigenvalues of H = [F, b bᵀ; −c cᵀ, −Fᵀ]: Eigen's real Francis iteration, and where it does
-/// not converge (it stalls on some of these matrices, whose eigenvalues come in ±λ, ±λ̄
-/// quadruples) margins.hpp's complex shifted QR. False when neither converges.
+/// The eigenvalues of a real square matrix of size ≤ 2 max_reduced_states: Eigen's real Francis
+/// iteration, and where it does not converge (it stalls on some Hamiltonian matrices, whose
+/// eigenvalues come in ±λ, ±λ̄ quadruples) margins.hpp's complex shifted QR. False when neither
+/// converges or the matrix is too large.
+template <class Derived>
+[[nodiscard]] bool real_matrix_eigenvalues(const Eigen::MatrixBase<Derived>& m,
+                                           HamiltonianEigenvalues& values) noexcept {
+  constexpr int max_h = 2 * max_reduced_states;
+  if (m.rows() != m.cols() || m.rows() < 1 || m.rows() > max_h) return false;
+  const HamiltonianMatrix h = m;
+  const Eigen::EigenSolver<HamiltonianMatrix> solver(h, false);
+  if (solver.info() == Eigen::Success) {
+    values = solver.eigenvalues();
+    return true;
+  }
+  analysis::detail::ComplexSquare<double, max_h> complex_h = h.cast<std::complex<double>>();
+  analysis::detail::ComplexColumn<double, max_h> complex_values;
+  if (!analysis::detail::eigenvalues_in_place<double, max_h>(complex_h, complex_values)) return false;
+  values = complex_values;
+  return true;
+}
+
+/// The eigenvalues of H = [F, b bᵀ; −c cᵀ, −Fᵀ] (real_matrix_eigenvalues).
 [[nodiscard]] inline bool hamiltonian_eigenvalues(const ScalarLoop& s, HamiltonianEigenvalues& values) noexcept {
   const int m = s.states();
   HamiltonianMatrix h(2 * m, 2 * m);
@@ -139,17 +159,7 @@ using HamiltonianEigenvalues = Eigen::Matrix<std::complex<double>, Eigen::Dynami
   h.topRightCorner(m, m) = s.b * s.b.transpose();
   h.bottomLeftCorner(m, m) = -s.c * s.c.transpose();
   h.bottomRightCorner(m, m) = -s.f.transpose();
-  const Eigen::EigenSolver<HamiltonianMatrix> solver(h, false);
-  if (solver.info() == Eigen::Success) {
-    values = solver.eigenvalues();
-    return true;
-  }
-  constexpr int max_h = 2 * max_reduced_states;
-  analysis::detail::ComplexSquare<double, max_h> complex_h = h.cast<std::complex<double>>();
-  analysis::detail::ComplexColumn<double, max_h> complex_values;
-  if (!analysis::detail::eigenvalues_in_place<double, max_h>(complex_h, complex_values)) return false;
-  values = complex_values;
-  return true;
+  return real_matrix_eigenvalues(h, values);
 }
 
 }  // namespace detail

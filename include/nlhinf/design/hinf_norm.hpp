@@ -26,15 +26,18 @@
 #include <limits>
 #include <vector>
 
+#include "nlhinf/design/channel_crossovers.hpp"
+
 namespace nlhinf {
 
-/// A state-space system ẋ = A x + B w, z = C x + D w.
+/// A state-space system ẋ = A x + B w, z = C x + D w, at most analysis::max_loop_states states.
 struct StateSpace {
   Eigen::MatrixXd a, b, c, d;
   [[nodiscard]] bool valid() const noexcept {
     const Eigen::Index n = a.rows();
-    return n >= 1 && a.cols() == n && b.rows() == n && c.cols() == n && d.rows() == c.rows() && d.cols() == b.cols() &&
-           b.cols() >= 1 && c.rows() >= 1 && a.allFinite() && b.allFinite() && c.allFinite() && d.allFinite();
+    return n >= 1 && n <= analysis::max_loop_states && a.cols() == n && b.rows() == n && c.cols() == n &&
+           d.rows() == c.rows() && d.cols() == b.cols() && b.cols() >= 1 && c.rows() >= 1 && a.allFinite() &&
+           b.allFinite() && c.allFinite() && d.allFinite();
   }
 };
 
@@ -68,12 +71,12 @@ namespace detail {
   h << e, g.b * r_inv * g.b.transpose(),
       -g.c.transpose() * (Eigen::MatrixXd::Identity(outputs, outputs) + g.d * r_inv * g.d.transpose()) * g.c,
       -e.transpose();
-  const Eigen::EigenSolver<Eigen::MatrixXd> solver(h, false);
-  if (solver.info() != Eigen::Success) return false;
+  HamiltonianEigenvalues values;
+  if (!real_matrix_eigenvalues(h, values)) return false;
   crossings.clear();
   const double scale = h.norm();
-  for (Eigen::Index i = 0; i < solver.eigenvalues().size(); ++i) {
-    const std::complex<double> l = solver.eigenvalues()(i);
+  for (Eigen::Index i = 0; i < values.size(); ++i) {
+    const std::complex<double> l = values(i);
     if (l.imag() >= 0 && std::abs(l.real()) <= 1e-8 * std::max(std::abs(l), 1e-6 * scale))
       crossings.push_back(l.imag());
   }
@@ -87,11 +90,9 @@ namespace detail {
 [[nodiscard]] inline HinfNorm hinf_norm(const StateSpace& g, double tolerance = 1e-10) {
   HinfNorm out;
   if (!g.valid()) return out;
-  const Eigen::EigenSolver<Eigen::MatrixXd> poles(g.a, false);
-  if (poles.info() != Eigen::Success) return out;
-  double abscissa = -std::numeric_limits<double>::infinity();
-  for (Eigen::Index i = 0; i < poles.eigenvalues().size(); ++i)
-    abscissa = std::max(abscissa, poles.eigenvalues()(i).real());
+  detail::HamiltonianEigenvalues poles;
+  if (!detail::real_matrix_eigenvalues(g.a, poles)) return out;
+  const double abscissa = poles.real().maxCoeff();
   if (!(abscissa < 0)) {
     out.norm = std::numeric_limits<double>::infinity();
     return out;
@@ -102,8 +103,8 @@ namespace detail {
   const double at_infinity = g.d.size() ? Eigen::JacobiSVD<Eigen::MatrixXd>(g.d).singularValues()(0) : 0.0;
   if (at_infinity > level) level = at_infinity, peak = std::numeric_limits<double>::infinity();
   double best_ratio = std::numeric_limits<double>::infinity(), resonance = 0;
-  for (Eigen::Index i = 0; i < poles.eigenvalues().size(); ++i) {
-    const std::complex<double> p = poles.eigenvalues()(i);
+  for (Eigen::Index i = 0; i < poles.size(); ++i) {
+    const std::complex<double> p = poles(i);
     if (p.imag() > 0 && std::abs(p.real()) / std::abs(p) < best_ratio)
       best_ratio = std::abs(p.real()) / std::abs(p), resonance = std::abs(p);
   }

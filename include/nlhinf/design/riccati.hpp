@@ -97,15 +97,11 @@ namespace detail {
   return delta.allFinite();
 }
 
-/// max Re λ(m) of a square matrix up to max_loop_states (ExactLoop's solver), NaN beyond or on failure.
+/// max Re λ(m); NaN when the eigenvalues cannot be computed.
 [[nodiscard]] inline double abscissa_of(const Eigen::MatrixXd& m) {
-  const Eigen::Index n = m.rows();
-  if (n < 1 || n > analysis::max_loop_states) return std::numeric_limits<double>::quiet_NaN();
-  analysis::LinearLoop<double> loop;
-  loop.a = m;
-  loop.b.setZero(n, analysis::loop_channels);
-  loop.k.setZero(analysis::loop_channels, n);
-  return ExactLoop(loop).spectral_abscissa();
+  HamiltonianEigenvalues values;
+  if (!real_matrix_eigenvalues(m, values)) return std::numeric_limits<double>::quiet_NaN();
+  return values.real().maxCoeff();
 }
 
 }  // namespace detail

@@ -97,7 +97,7 @@ struct Probe {
 
 /// How far a loop's timing is inside each limit: log(delay margin / required), log(max crossover /
 /// crossover), −log(hold spectral radius); +∞ for a limit not set (and for the hold without
-/// `with_hold`: not evaluated), −∞ for every limit when the loop is unstable or a figure NaN.
+/// `with_hold`: not evaluated), −∞ for each limit set when the loop is unstable or its figure NaN.
 [[nodiscard]] inline Probe limit_probe(const LoopTiming& t, const ImplementationLimits& limits, bool good,
                                        bool with_hold) noexcept {
   Probe p;
@@ -107,8 +107,6 @@ struct Probe {
   if (limits.required_delay_margin_s() > 0) set(0, std::log(t.delay_margin_s / limits.required_delay_margin_s()));
   if (std::isfinite(limits.max_crossover_rad_s)) set(1, std::log(limits.max_crossover_rad_s / t.crossover_rad_s));
   if (with_hold && limits.sample_rate_hz > 0) set(2, -std::log(t.hold_spectral_radius));
-  if (!t.stable)
-    for (double& v : p.values) v = none;
   return p;
 }
 
@@ -214,7 +212,6 @@ class FrontierSearch {
     if (sampled) t.hold_spectral_radius = zero_order_hold_spectral_radius(loop, 1.0 / p_.limits.sample_rate_hz);
     return limit_probe(t, p_.limits, judge(t, p_.limits).met(), sampled);
   }
-  bool admissible(const ControlGains<double>& g, ChannelGroup group) { return evaluate(g, group).good; }
 
   /// The largest admissible value of gain `index` (0 Cσ, 1 Cω) with the others as in `g`, for
   /// the channels of `group`: a downward scan from `reference` × 10^up, then a bracketed search to
@@ -271,7 +268,8 @@ class FrontierSearch {
       if (j == points) return 0;
       lo = x;
     }
-    return refine(lo, e_lo, hi, e_hi, at);
+    shrink_bracket(lo, e_lo, hi, e_hi, true, o_.gain_tolerance, 200, at);
+    return lo;
   }
 
  private:
@@ -282,12 +280,6 @@ class FrontierSearch {
       if (next.values[i] < next.values[worst]) worst = i;
     const double a = previous.values[worst], b = next.values[worst];
     return std::isfinite(a) && std::isfinite(b) && a < 0 && b < a - 1e-9;
-  }
-
-  template <class At>
-  double refine(double lo, const Probe& at_lo, double hi, const Probe& at_hi, At&& at) {
-    shrink_bracket(lo, at_lo, hi, at_hi, true, o_.gain_tolerance, 200, at);
-    return lo;
   }
 
   const LimitedProblem& p_;
